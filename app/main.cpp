@@ -1,0 +1,28 @@
+/// \file main.cpp
+/// The rotorsweep command line: the only code that sees both engine and scheduler.
+
+#include <iostream>
+
+#include "app/Commands.hpp"
+#include "engine/core/SpecError.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App cli{"rotorsweep: parallel batch sweeps of helicopter rotor aeroelastic analyses"};
+  cli.require_subcommand(1);
+  int exit_code = 0;
+  rotorsweep::app::add_job_commands(cli, exit_code);
+  rotorsweep::app::add_study_commands(cli, exit_code);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = cli.exit(e);
+    return rc == 0 ? 0 : 2;
+  } catch (const rotorsweep::SpecError& e) {
+    std::cerr << "rotorsweep: invalid input: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "rotorsweep: error: " << e.what() << "\n";
+    return 2;
+  }
+  return exit_code;
+}

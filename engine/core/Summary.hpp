@@ -1,0 +1,33 @@
+#pragma once
+/// \file Summary.hpp
+/// What every analysis reports about how it ended (stored with each result).
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace rotorsweep {
+
+/// Solver bookkeeping of one analysis. Wall time is provenance, not physics: it is emitted by
+/// `to_json()` as `wall_s` and the store moves it out of the physics fields.
+struct Summary {
+  std::string termination = "ok";  ///< "ok", "max_iterations", "diverged", "solver_error", ...
+  std::string message;             ///< human-readable detail of the termination
+  int iterations = 0;              ///< outer (Newton / trim) iterations
+  long rhs_evaluations = 0;        ///< right-hand-side evaluations, all integrations together
+  double residual_norm = 0.0;      ///< final residual (max norm), problem units
+  double wall_s = 0.0;             ///< wall-clock seconds of the analysis
+
+  /// Adds the counters of a sub-analysis (iterations, rhs evaluations) to this one.
+  void absorb(const Summary& other) {
+    iterations += other.iterations;
+    rhs_evaluations += other.rhs_evaluations;
+  }
+
+  nlohmann::json to_json() const {
+    return {{"termination", termination},     {"message", message},
+            {"iterations", iterations},       {"rhs_evaluations", rhs_evaluations},
+            {"residual_norm", residual_norm}, {"wall_s", wall_s}};
+  }
+};
+
+}  // namespace rotorsweep
