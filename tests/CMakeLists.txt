@@ -15,6 +15,8 @@ function(rs_test_dir name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-rs_test_dir(test_engine engine rs_jobs rs_rotor rs_analysis rs_core)
-rs_test_dir(test_scheduler scheduler rs_scheduler)
-rs_test_dir(test_app app rs_jobs rs_scheduler)
+rs_test_dir(test_analysis analysis rs_analysis rs_core)      # numerics on synthetic systems
+rs_test_dir(test_physics physics rs_jobs rs_rotor rs_analysis rs_core)  # blade, aero, inflow, rotor
+rs_test_dir(test_schema schema rs_jobs)                       # schemas and spec validation
+rs_test_dir(test_scheduler scheduler rs_scheduler)            # expansion, keys, store, pool
+rs_test_dir(test_app app rs_jobs rs_scheduler)                # the command line as a subprocess

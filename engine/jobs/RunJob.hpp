@@ -22,6 +22,15 @@ void validate_job(const nlohmann::json& spec);
 /// provenance: callers that store physics fields move it out).
 nlohmann::json run_job(const nlohmann::json& spec, const RunOptions& options = {});
 
+/// The spec with every default filled in and numbers in canonical form: two specs that
+/// describe the same physics normalize to the same JSON (the scheduler hashes this).
+/// Throws SpecError like validate_job.
+nlohmann::json normalize_job(const nlohmann::json& spec);
+
+/// Build and library facts for provenance: version, model_version, git_commit, git_dirty,
+/// compiler, cxx_flags, build_type, libraries {eigen, sundials, nlohmann_json}.
+nlohmann::json engine_info();
+
 /// Engine version, e.g. "0.1.0".
 std::string engine_version();
 
