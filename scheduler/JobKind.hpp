@@ -1,0 +1,35 @@
+#pragma once
+/// \file JobKind.hpp
+/// A kind of job the scheduler can run, registered by the application. The scheduler knows
+/// nothing of physics: it validates, normalizes, hashes and runs specs through these functions.
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace rotorsweep::sched {
+
+/// One job kind, selected by the "schema" member of a job spec (e.g. "rotorsweep.job/1").
+struct JobKind {
+  /// The spec's "schema" value this kind handles, e.g. "rotorsweep.job/1".
+  std::string name;
+  /// Physics model version: part of every key of this kind (bump it and every key changes).
+  std::string model_version;
+  /// Throws (any std::exception; what() ideally "<json pointer>: <expected>") if the spec is
+  /// invalid. Called for every point before anything is written to the store.
+  std::function<void(const nlohmann::json&)> validate;
+  /// The spec with defaults filled in: this is what is hashed and stored. May throw like
+  /// validate. Must be deterministic.
+  std::function<nlohmann::json(const nlohmann::json&)> normalize;
+  /// Runs one normalized spec with `omp_threads` threads inside; returns the result JSON
+  /// ("status": "ok" | "failed", "error", "summary" {..., "wall_s"}, physics blocks). Any
+  /// exception means the job failed with the exception's message. Must be reentrant: several
+  /// workers call it at once.
+  std::function<nlohmann::json(const nlohmann::json& spec, int omp_threads)> run;
+  /// Build and library facts recorded in each result's provenance (version, model_version,
+  /// git_commit, git_dirty, compiler, cxx_flags, build_type, libraries {...}). Missing
+  /// members are filled from the scheduler's own build facts.
+  nlohmann::json info = nlohmann::json::object();
+};
+
+}  // namespace rotorsweep::sched
