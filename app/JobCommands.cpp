@@ -1,0 +1,93 @@
+/// \file JobCommands.cpp
+/// `rotorsweep job`, `validate` and `info`.
+
+#include <sqlite3.h>
+
+#include <iostream>
+#include <memory>
+
+#include "app/Commands.hpp"
+#include "app/JsonFile.hpp"
+#include "engine/core/SpecError.hpp"
+#include "engine/jobs/RunJob.hpp"
+#include "scheduler/StudyValidation.hpp"
+
+namespace rotorsweep::app {
+
+namespace {
+
+int run_job_file(const std::string& path, int threads) {
+  const nlohmann::json spec = read_json_file(path);
+  jobs::RunOptions opt;
+  opt.omp_threads = threads;
+  const nlohmann::json result = jobs::run_job(spec, opt);
+  std::cout << result.dump(2) << "\n";
+  if (result.value("status", "") != "ok") {
+    std::cerr << "rotorsweep: job failed: " << result.value("error", "") << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int validate_file(const std::string& path) {
+  const nlohmann::json doc = read_json_file(path);
+  const std::string schema = doc.is_object() ? doc.value("schema", "") : "";
+  if (schema == "rotorsweep.study/1") {
+    try {
+      sched::validate_study_json(doc, path);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "rotorsweep: invalid study " << path << ": " << e.what() << "\n";
+      return 2;
+    }
+    std::cout << "ok: " << path << " is a valid rotorsweep.study/1\n";
+    return 0;
+  }
+  jobs::validate_job(doc);
+  std::cout << "ok: " << path << " is a valid rotorsweep.job/1\n";
+  return 0;
+}
+
+nlohmann::json info() {
+  nlohmann::json i = jobs::engine_info();
+  i["libraries"]["sqlite"] = sqlite3_libversion();
+  i["analyses"] = {"trim", "response", "damping", "modes"};
+  i["models"] = {{"blade", {"rigid"}},
+                 {"aero", {"quasi_steady"}},
+                 {"inflow", {"constant", "uniform", "linear"}},
+                 {"trim", {"fixed_controls", "wind_tunnel"}},
+                 {"stability", {"floquet", "eigen"}}};
+  i["planned"] = {{"blade", {"elastic"}},
+                  {"aero", {"greenberg_finite_state", "theodorsen", "loewy", "leishman_beddoes",
+                            "onera"}},
+                  {"inflow", {"pitt_peters", "peters_he"}},
+                  {"trim", {"propulsive", "thrust_tpp", "min_root_flap_moment"}},
+                  {"analyses", {"flutter_boundary"}}};
+  return i;
+}
+
+}  // namespace
+
+void add_job_commands(CLI::App& cli, int& exit_code) {
+  auto* job = cli.add_subcommand("job", "run one job and print its result JSON");
+  auto job_file = std::make_shared<std::string>();  // kept alive by the callback
+  auto job_threads = std::make_shared<int>(1);
+  job->add_option("FILE", *job_file, "job file (rotorsweep.job/1)")->required();
+  job->add_option("-j,--threads", *job_threads, "OpenMP threads inside the job")
+      ->check(CLI::Range(1, 256));
+  job->callback([&exit_code, job_file, job_threads] {
+    exit_code = run_job_file(*job_file, *job_threads);
+  });
+
+  auto* val = cli.add_subcommand("validate", "check a job or a study against its schema");
+  auto val_file = std::make_shared<std::string>();
+  val->add_option("FILE", *val_file, "job or study file")->required();
+  val->callback([&exit_code, val_file] { exit_code = validate_file(*val_file); });
+
+  auto* inf = cli.add_subcommand("info", "version, models and library versions");
+  inf->callback([&exit_code] {
+    std::cout << info().dump(2) << "\n";
+    exit_code = 0;
+  });
+}
+
+}  // namespace rotorsweep::app

@@ -1,0 +1,23 @@
+#pragma once
+/// \file AeroParams.hpp
+/// Airfoil and strip-theory options shared by every section aerodynamic model.
+
+namespace rotorsweep::aero {
+
+/// Linear airfoil: c_l = a alpha, c_d = cd0, c_m = cm0 about the aerodynamic center.
+struct AirfoilParams {
+  double lift_slope = 6.283185307179586;  ///< a, per rad
+  double cd0 = 0.01;                      ///< profile drag coefficient
+  double cm0 = 0.0;                       ///< pitching moment coefficient about the a.c.
+  double ac_offset = 0.0;                 ///< x_A, a.c. ahead of the feathering axis, over c
+};
+
+/// Options of the strip theory (aero block of a job).
+struct AeroOptions {
+  bool apparent_mass = false;  ///< noncirculatory loads of thin-airfoil theory (C(k) = 1)
+  bool reverse_flow = true;    ///< physical loads where U_T < 0; false: forward-flow formulas
+  bool small_angle = false;    ///< small inflow and pitch angles, kinematics to first order
+  int stations = 12;           ///< Gauss points along the lifting span
+};
+
+}  // namespace rotorsweep::aero

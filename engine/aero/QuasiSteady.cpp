@@ -1,0 +1,89 @@
+#include "engine/aero/QuasiSteady.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace rotorsweep::aero {
+
+namespace {
+Eigen::Matrix3d rot_x(double t) {
+  const double c = std::cos(t), s = std::sin(t);
+  Eigen::Matrix3d m;
+  m << 1, 0, 0, 0, c, -s, 0, s, c;
+  return m;
+}
+}  // namespace
+
+QuasiSteady::QuasiSteady(const AirfoilParams& airfoil, const AeroOptions& options,
+                         double lock_number, double chord)
+    : airfoil_(airfoil),
+      options_(options),
+      qfac_(lock_number / (2.0 * airfoil.lift_slope)),
+      chord_(chord) {}
+
+SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen::Vector3d& air,
+                                bool lifting) const {
+  SectionLoads out;
+  const double a = airfoil_.lift_slope;
+  const double c = chord_, b = 0.5 * chord_;
+  const double y_ac = airfoil_.ac_offset * c;         // a.c. ahead of the axis
+  const double y_mid = y_ac - 0.25 * c;               // mid-chord ahead of the axis
+  const double d34 = (0.5 - airfoil_.ac_offset) * c;  // 3/4 chord behind the axis
+  const Eigen::Vector3d w = air - k.v - Eigen::Vector3d::UnitZ().cross(k.p);
+
+  Eigen::Matrix3d frame;
+  double fy = 0.0, fz = 0.0, moment = 0.0, ut = 0.0, up = 0.0, alpha = 0.0;
+  if (!options_.small_angle) {
+    frame = k.frame * rot_x(k.pitch);
+    const Eigen::Vector3d ws = frame.transpose() * w;
+    ut = -ws.y();
+    up = -ws.z();
+    const double up34 = up - k.pitch_rate * d34;
+    const double sg = ut >= 0.0 ? 1.0 : -1.0;
+    const double f = options_.reverse_flow ? 1.0 : sg;
+    const double speed = std::hypot(ut, up);
+    alpha = std::atan2(-up34 * sg, std::abs(ut));
+    const double cl = lifting ? a * alpha : 0.0;
+    const double cd = airfoil_.cd0;
+    fy = qfac_ * speed * (-cl * up - cd * ut) * f;
+    fz = qfac_ * speed * (cl * ut - cd * up) * f;
+    out.circulatory_normal = qfac_ * speed * cl * ut * f;
+    moment = y_ac * fz + (lifting ? qfac_ * c * airfoil_.cm0 * speed * speed * f : 0.0);
+  } else {
+    frame = k.frame;
+    ut = -frame.col(1).dot(w);
+    up = -frame.col(2).dot(w);
+    const double up34 = up - k.pitch_rate * d34;
+    const double sg = ut >= 0.0 ? 1.0 : -1.0;
+    const double f = options_.reverse_flow ? sg : 1.0;
+    const double th = k.pitch;
+    const double lift = lifting ? qfac_ * a * (ut * ut * th - ut * up34) * f : 0.0;
+    const double lift_inplane = lifting ? qfac_ * a * (ut * up * th - up * up34) * f : 0.0;
+    fz = lift;
+    fy = -lift_inplane - qfac_ * airfoil_.cd0 * ut * ut * f;
+    out.circulatory_normal = lift;
+    alpha = std::abs(ut) > 1e-12 ? th - up34 / ut : 0.0;
+    moment = y_ac * fz + (lifting ? qfac_ * c * airfoil_.cm0 * ut * ut * f : 0.0);
+  }
+  out.normal = frame.col(2);
+  if (options_.apparent_mass && lifting) {
+    const double ma = qfac_ * std::numbers::pi * b;  // pi rho b^2 with rho = gamma / (a c)
+    const double a_mid = out.normal.dot(k.accel_bias) + y_mid * k.pitch_accel_bias;
+    const double lnc = ma * (ut * k.pitch_rate - a_mid);
+    const double mnc = -ma * (y_mid * a_mid + b * b / 8.0 * k.pitch_accel_bias +
+                              ut * d34 * k.pitch_rate);
+    fz += lnc;
+    moment += mnc;
+    out.am_mass = ma;
+    out.am_offset = y_mid;
+    out.am_inertia = y_mid * y_mid + b * b / 8.0;
+  }
+  out.force = frame.col(1) * fy + frame.col(2) * fz;
+  out.moment = moment;
+  out.angle_of_attack = alpha;
+  out.tangential_velocity = ut;
+  out.normal_velocity = up;
+  return out;
+}
+
+}  // namespace rotorsweep::aero

@@ -1,0 +1,50 @@
+#pragma once
+/// \file QuasiSteady.hpp
+/// Quasi-steady strip theory: thin-airfoil circulatory lift with C(k) = 1 (the angle of
+/// attack taken at the three-quarter chord, so the pitch-rate term of Greenberg's theory is
+/// kept), linear lift, constant profile drag and moment, optional noncirculatory (apparent
+/// mass) loads of thin-airfoil theory. No aerodynamic states.
+///
+/// Velocities are those of the air relative to the section, resolved in the section frame
+/// (exact) or in the flap-lag frame with small angles:
+///   exact:  alpha = atan(-U_P34 / U_T) (principal value, so reverse flow, U_T < 0, sees the
+///           flow from the trailing edge), lift normal to the relative flow, drag along it;
+///   small:  F_z = (gamma/2)(U_T^2 theta - U_T U_P34), F_y = -(gamma/2)(U_T U_P theta -
+///           U_P U_P34) - (gamma/2a) cd0 U_T^2 (the textbook strip theory).
+/// reverse_flow = false continues the forward-flow formulas into the reverse-flow region
+/// (as the textbook flap equation does); true gives the physical loads there.
+/// Apparent mass (Theodorsen's noncirculatory terms): normal force
+///   L_nc = m_a (U_T q - a_mid), moment M_nc = -m_a (y_mid a_mid + b^2/8 q' + U_T d34 q),
+/// m_a = pi rho b^2, with the mid-chord normal acceleration taken in the rotating frame.
+
+#include <Eigen/Dense>
+
+#include "engine/aero/AeroParams.hpp"
+#include "engine/aero/SectionLoads.hpp"
+#include "engine/structure/BladeKinematics.hpp"
+
+namespace rotorsweep::aero {
+
+class QuasiSteady {
+ public:
+  /// \param lock_number gamma; \param chord c / R
+  QuasiSteady(const AirfoilParams& airfoil, const AeroOptions& options, double lock_number,
+              double chord);
+
+  /// Number of aerodynamic states per section (none).
+  static constexpr int num_states() { return 0; }
+
+  /// Loads on the section whose feathering-axis point moves as `k`, in air moving with
+  /// `air` (rotating-frame components, over Omega R). `lifting` false keeps only drag
+  /// (outboard of the tip-loss radius).
+  SectionLoads loads(const structure::PointKinematics& k, const Eigen::Vector3d& air,
+                     bool lifting) const;
+
+ private:
+  AirfoilParams airfoil_;
+  AeroOptions options_;
+  double qfac_;   ///< gamma / (2 a): force per unit c_l U^2
+  double chord_;  ///< c / R
+};
+
+}  // namespace rotorsweep::aero

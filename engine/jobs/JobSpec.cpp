@@ -1,0 +1,266 @@
+#include "engine/jobs/JobSpec.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "engine/core/SpecError.hpp"
+#include "engine/core/Units.hpp"
+#include "engine/jobs/JobDefaults.hpp"
+
+namespace rotorsweep::jobs {
+
+namespace {
+
+using nlohmann::json;
+using units::deg;
+
+/// Reads typed fields with path-qualified errors.
+class Reader {
+ public:
+  explicit Reader(const json& root) : root_(root) {}
+
+  const json& node(const std::string& ptr) const {
+    const json::json_pointer p(ptr);
+    if (!root_.contains(p)) throw SpecError(ptr, "required field is missing");
+    return root_.at(p);
+  }
+  bool has(const std::string& ptr) const { return root_.contains(json::json_pointer(ptr)); }
+
+  double number(const std::string& ptr, double lo, double hi, bool lo_open = false,
+                bool hi_open = false) const {
+    const json& v = node(ptr);
+    if (!v.is_number()) throw SpecError(ptr, "expected a number, got " + type_name(v));
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || (lo_open ? x <= lo : x < lo) || (hi_open ? x >= hi : x > hi)) {
+      throw SpecError(ptr, "expected a number in " + std::string(lo_open ? "(" : "[") +
+                               fmt(lo) + ", " + fmt(hi) + (hi_open ? ")" : "]") + ", got " +
+                               v.dump());
+    }
+    return x;
+  }
+  int integer(const std::string& ptr, int lo, int hi) const {
+    const json& v = node(ptr);
+    if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) ==
+                                                               v.get<double>())) {
+      throw SpecError(ptr, "expected an integer, got " + v.dump());
+    }
+    const double x = v.get<double>();
+    if (x < lo || x > hi) {
+      throw SpecError(ptr, "expected an integer in [" + std::to_string(lo) + ", " +
+                               std::to_string(hi) + "], got " + v.dump());
+    }
+    return static_cast<int>(x);
+  }
+  bool boolean(const std::string& ptr) const {
+    const json& v = node(ptr);
+    if (!v.is_boolean()) throw SpecError(ptr, "expected true or false, got " + v.dump());
+    return v.get<bool>();
+  }
+  std::string choice(const std::string& ptr, const std::vector<std::string>& allowed) const {
+    const json& v = node(ptr);
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    if (!v.is_string()) throw SpecError(ptr, "expected one of " + list + ", got " + v.dump());
+    const auto s = v.get<std::string>();
+    for (const auto& a : allowed)
+      if (s == a) return s;
+    throw SpecError(ptr, "expected one of " + list + ", got \"" + s + "\"");
+  }
+
+ private:
+  static std::string type_name(const json& v) { return std::string(v.type_name()); }
+  static std::string fmt(double x) {
+    json j = x;
+    return j.dump();
+  }
+  const json& root_;
+};
+
+void not_yet(const std::string& ptr, const std::string& what) {
+  throw SpecError(ptr, what + " is not implemented in this engine version yet");
+}
+
+}  // namespace
+
+std::string to_string(Analysis analysis) {
+  switch (analysis) {
+    case Analysis::kTrim: return "trim";
+    case Analysis::kResponse: return "response";
+    case Analysis::kDamping: return "damping";
+    case Analysis::kModes: return "modes";
+  }
+  return "?";
+}
+
+JobSpec parse_job_spec(const json& raw) {
+  if (!raw.is_object()) throw SpecError("", "a job must be a JSON object");
+  const json j = with_defaults(raw);
+  const Reader r(j);
+  JobSpec s;
+
+  if (r.choice("/schema", {"rotorsweep.job/1"}).empty()) throw SpecError("/schema", "?");
+  const auto analysis =
+      r.choice("/analysis", {"trim", "response", "damping", "modes", "flutter_boundary"});
+  if (analysis == "trim") s.analysis = Analysis::kTrim;
+  if (analysis == "response") s.analysis = Analysis::kResponse;
+  if (analysis == "damping") s.analysis = Analysis::kDamping;
+  if (analysis == "modes") s.analysis = Analysis::kModes;
+  if (analysis == "flutter_boundary") not_yet("/analysis", "the flutter_boundary analysis");
+
+  // Rotor.
+  auto& ro = s.rotor;
+  ro.blades = r.integer("/rotor/blades", 1, 12);
+  ro.solidity = r.number("/rotor/solidity", 0, 0.5, true);
+  ro.lock_number = r.number("/rotor/lock_number", 0, 30, true);
+  ro.root_cutout = r.number("/rotor/root_cutout", 0, 0.5, false, true);
+  ro.tip_loss = r.number("/rotor/tip_loss", 0.5, 1, true);
+  if (ro.tip_loss <= ro.root_cutout) throw SpecError("/rotor/tip_loss", "must exceed root_cutout");
+
+  auto& b = ro.blade;
+  const auto model = r.choice("/rotor/blade/model", {"rigid", "elastic"});
+  if (model == "elastic") not_yet("/rotor/blade/model", "the elastic blade");
+  b.precone = deg(r.number("/rotor/precone_deg", -10, 15));
+  b.twist = deg(r.number("/rotor/twist_deg", -30, 30));
+  b.chord = std::numbers::pi * ro.solidity / ro.blades;
+  const json& dofs = r.node("/rotor/blade/dofs");
+  if (!dofs.is_array() || dofs.empty())
+    throw SpecError("/rotor/blade/dofs", "expected a non-empty array of flap, lag, torsion");
+  b.dofs = {false, false, false};
+  for (std::size_t i = 0; i < dofs.size(); ++i) {
+    const std::string p = "/rotor/blade/dofs/" + std::to_string(i);
+    const auto d = r.choice(p, {"flap", "lag", "torsion"});
+    bool& flag = d == "flap" ? b.dofs.flap : d == "lag" ? b.dofs.lag : b.dofs.torsion;
+    if (flag) throw SpecError(p, "\"" + d + "\" is listed twice");
+    flag = true;
+  }
+  b.flap_frequency = r.number("/rotor/blade/flap_frequency_per_rev", 0, 10, true);
+  b.lag_frequency = r.number("/rotor/blade/lag_frequency_per_rev", 0, 10, true);
+  b.torsion_frequency = r.number("/rotor/blade/torsion_frequency_per_rev", 0, 20, true);
+  b.hinge_offset = r.number("/rotor/blade/hinge_offset", 0, 0.5, false, true);
+  b.cg_offset = r.number("/rotor/blade/cg_offset_chord", -0.5, 0.5);
+  b.radius_of_gyration = r.number("/rotor/blade/pitch_radius_of_gyration_chord", 0, 1, true);
+  if (b.radius_of_gyration < std::abs(b.cg_offset)) {
+    throw SpecError("/rotor/blade/pitch_radius_of_gyration_chord",
+                    "must be at least |cg_offset_chord| (the radius of gyration about the "
+                    "feathering axis includes the cg offset)");
+  }
+  b.flap_lag_coupling = r.number("/rotor/blade/flap_lag_coupling", 0, 1);
+  b.pitch_flap = r.number("/rotor/blade/pitch_flap_coupling", -2, 2);
+  b.pitch_lag = r.number("/rotor/blade/pitch_lag_coupling", -2, 2);
+  b.damping_flap = r.number("/rotor/blade/damping/flap", 0, 1);
+  b.damping_lag = r.number("/rotor/blade/damping/lag", 0, 1);
+  b.damping_torsion = r.number("/rotor/blade/damping/torsion", 0, 1);
+
+  ro.airfoil.ac_offset = r.number("/rotor/blade/ac_offset_chord", -0.5, 0.5);
+  ro.airfoil.lift_slope = r.number("/rotor/airfoil/lift_slope", 0, 10, true);
+  ro.airfoil.cd0 = r.number("/rotor/airfoil/cd0", 0, 0.2);
+  ro.airfoil.cm0 = r.number("/rotor/airfoil/cm0", -0.2, 0.2);
+  if (r.has("/rotor/airfoil/table")) not_yet("/rotor/airfoil/table", "airfoil tables");
+
+  // Aerodynamics.
+  const auto aero = r.choice("/aero/model", {"quasi_steady", "greenberg_finite_state",
+                                             "leishman_beddoes", "onera", "theodorsen", "loewy"});
+  if (aero != "quasi_steady") not_yet("/aero/model", "the " + aero + " model");
+  s.aero.apparent_mass = r.boolean("/aero/apparent_mass");
+  s.aero.reverse_flow = r.boolean("/aero/reverse_flow");
+  s.aero.small_angle = r.boolean("/aero/small_angle");
+  if (r.boolean("/aero/compressibility")) not_yet("/aero/compressibility", "compressibility");
+  s.aero.stations = r.integer("/aero/stations", 2, 64);
+  b.small_angle = s.aero.small_angle;
+
+  // Inflow.
+  const auto inflow =
+      r.choice("/inflow/model", {"constant", "uniform", "linear", "pitt_peters", "peters_he"});
+  if (inflow == "pitt_peters" || inflow == "peters_he") not_yet("/inflow/model", inflow + " inflow");
+  s.inflow.kind = inflow == "constant" ? inflow::InflowKind::kConstant
+                  : inflow == "uniform" ? inflow::InflowKind::kUniform
+                                        : inflow::InflowKind::kLinear;
+  if (s.inflow.kind == inflow::InflowKind::kConstant)
+    s.inflow.lambda = r.number("/inflow/lambda", -0.5, 0.5);
+  const auto lm = r.choice("/inflow/linear_model",
+                           {"drees", "coleman", "pitt_peters", "white_blake", "howlett"});
+  using inflow::LinearModel;
+  s.inflow.linear_model = lm == "drees"         ? LinearModel::kDrees
+                          : lm == "coleman"     ? LinearModel::kColeman
+                          : lm == "pitt_peters" ? LinearModel::kPittPeters
+                          : lm == "white_blake" ? LinearModel::kWhiteBlake
+                                                : LinearModel::kHowlett;
+
+  // Condition.
+  auto& c = s.condition;
+  c.advance_ratio = r.number("/condition/advance_ratio", 0, 2.5);
+  c.shaft_angle = deg(r.number("/condition/shaft_angle_deg", -30, 30));
+  c.tip_mach = r.number("/condition/tip_mach", 0, 1, false, true);
+  if (r.has("/condition/CT") && r.has("/condition/CT_sigma"))
+    throw SpecError("/condition/CT_sigma", "give CT or CT_sigma, not both");
+  if (r.has("/condition/CT")) {
+    c.has_CT = true;
+    c.CT = r.number("/condition/CT", -0.05, 0.05);
+  } else if (r.has("/condition/CT_sigma")) {
+    c.has_CT = true;
+    c.CT = r.number("/condition/CT_sigma", -0.5, 0.5) * ro.solidity;
+  }
+  if (r.has("/condition/CW")) {
+    const double cw = r.number("/condition/CW", 0, 0.05, true);
+    if (!c.has_CT) {  // a wind-tunnel trim to the weight coefficient (no fuselage model)
+      c.has_CT = true;
+      c.CT = cw;
+    }
+  }
+
+  // Trim.
+  auto& t = s.trim;
+  const auto tt = r.choice("/trim/type", {"fixed_controls", "wind_tunnel", "propulsive",
+                                          "thrust_tpp", "min_root_flap_moment"});
+  if (tt == "fixed_controls") t.type = TrimType::kFixedControls;
+  else if (tt == "wind_tunnel") t.type = TrimType::kWindTunnel;
+  else not_yet("/trim/type", "the " + tt + " trim");
+  t.theta0 = deg(r.number("/trim/controls_deg/theta0", -40, 40));
+  t.theta1c = deg(r.number("/trim/controls_deg/theta1c", -40, 40));
+  t.theta1s = deg(r.number("/trim/controls_deg/theta1s", -40, 40));
+  t.beta1c_target = deg(r.number("/trim/targets/beta1c_deg", -30, 30));
+  t.beta1s_target = deg(r.number("/trim/targets/beta1s_deg", -30, 30));
+  t.tolerance = r.number("/trim/tolerance", 0, 1e-2, true);
+  t.max_iterations = r.integer("/trim/max_iterations", 1, 200);
+  if (t.type == TrimType::kWindTunnel) {
+    if (!c.has_CT) throw SpecError("/condition/CT", "wind_tunnel trim needs CT, CT_sigma or CW");
+    if (!b.dofs.flap)
+      throw SpecError("/rotor/blade/dofs", "wind_tunnel trim targets flapping: include \"flap\"");
+  }
+
+  // Excitation.
+  const json& pitch = r.node("/excitation/pitch");
+  if (!pitch.is_array()) throw SpecError("/excitation/pitch", "expected an array");
+  for (std::size_t i = 0; i < pitch.size(); ++i) {
+    const std::string p = "/excitation/pitch/" + std::to_string(i);
+    PitchExcitation e;
+    e.harmonic = r.integer(p + "/harmonic", 1, 12);
+    e.amplitude = deg(r.number(p + "/amplitude_deg", 0, 10));
+    e.phase = r.has(p + "/phase_deg") ? deg(r.number(p + "/phase_deg", -360, 360)) : 0.0;
+    s.excitation.push_back(e);
+  }
+
+  // Numerics.
+  auto& n = s.numerics;
+  n.rtol = r.number("/numerics/rtol", 0, 1e-3, true);
+  n.atol = r.number("/numerics/atol", 0, 1e-3, true);
+  n.bdf = r.choice("/numerics/integrator", {"adams", "bdf"}) == "bdf";
+  n.periodic_tolerance = r.number("/numerics/periodic_tolerance", 0, 1e-2, true);
+  n.max_iterations = r.integer("/numerics/max_iterations", 1, 500);
+  n.fd_eps = r.number("/numerics/fd_eps", 0, 1e-2, true);
+  n.transient_periods = r.integer("/numerics/transient_periods", 0, 200);
+  n.output_points = r.integer("/numerics/output_points", 4, 3600);
+  n.harmonics = r.integer("/numerics/harmonics", 0, 24);
+  const auto sm = r.choice("/numerics/stability_method", {"auto", "floquet", "eigen"});
+  n.stability = sm == "auto"      ? StabilityMethod::kAuto
+                : sm == "floquet" ? StabilityMethod::kFloquet
+                                  : StabilityMethod::kEigen;
+  n.threads = r.integer("/numerics/threads", 0, 256);
+  if (n.stability == StabilityMethod::kEigen && c.advance_ratio > 0) {
+    throw SpecError("/numerics/stability_method",
+                    "eigen needs constant coefficients (advance_ratio 0); use floquet or auto");
+  }
+  return s;
+}
+
+}  // namespace rotorsweep::jobs

@@ -1,0 +1,88 @@
+#pragma once
+/// \file JobSpec.hpp
+/// A parsed, validated job ("rotorsweep.job/1") with every default filled in.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/aero/AeroParams.hpp"
+#include "engine/inflow/InflowParams.hpp"
+#include "engine/structure/RigidBladeParams.hpp"
+
+namespace rotorsweep::jobs {
+
+enum class Analysis { kTrim, kResponse, kDamping, kModes };
+enum class TrimType { kFixedControls, kWindTunnel };
+enum class StabilityMethod { kAuto, kFloquet, kEigen };
+
+/// Rotor geometry and blade structure.
+struct RotorSpec {
+  int blades = 4;
+  double solidity = 0.07;     ///< sigma = N c / (pi R)
+  double lock_number = 5.5;   ///< gamma = rho a c R^4 / I_beta
+  double root_cutout = 0.0;   ///< r where lift starts (fraction of R)
+  double tip_loss = 1.0;      ///< B: lift acts out to B, drag out to 1
+  structure::RigidBladeParams blade;
+  aero::AirfoilParams airfoil;
+};
+
+/// Flight condition.
+struct ConditionSpec {
+  double advance_ratio = 0.0;  ///< mu = V cos(alpha_s) / (Omega R)
+  double shaft_angle = 0.0;    ///< alpha_s, rad, positive forward tilt
+  bool has_CT = false;         ///< a thrust target was given (CT or CT_sigma)
+  double CT = 0.0;             ///< thrust coefficient target
+  double tip_mach = 0.0;       ///< hover tip Mach number (0: incompressible)
+};
+
+/// One N/rev pitch input: amplitude cos(harmonic psi - phase).
+struct PitchExcitation {
+  int harmonic = 4;
+  double amplitude = 0.0;  ///< rad
+  double phase = 0.0;      ///< rad
+};
+
+/// Trim problem.
+struct TrimSpec {
+  TrimType type = TrimType::kFixedControls;
+  double theta0 = 0.0, theta1c = 0.0, theta1s = 0.0;  ///< controls (or initial guess), rad
+  double beta1c_target = 0.0, beta1s_target = 0.0;    ///< wind-tunnel flapping targets, rad
+  double tolerance = 1e-8;                            ///< residual tolerance
+  int max_iterations = 30;
+};
+
+/// Numerical settings.
+struct NumericsSpec {
+  double rtol = 1e-10;
+  double atol = 1e-12;
+  bool bdf = false;  ///< CVODE BDF instead of Adams
+  double periodic_tolerance = 1e-9;
+  int max_iterations = 25;
+  double fd_eps = 1e-6;
+  int transient_periods = 2;
+  int output_points = 72;
+  int harmonics = 8;
+  StabilityMethod stability = StabilityMethod::kAuto;
+  int threads = 0;
+};
+
+struct JobSpec {
+  Analysis analysis = Analysis::kTrim;
+  RotorSpec rotor;
+  aero::AeroOptions aero;
+  inflow::InflowParams inflow;
+  ConditionSpec condition;
+  TrimSpec trim;
+  std::vector<PitchExcitation> excitation;
+  NumericsSpec numerics;
+};
+
+/// Parses a job (already schema-valid or not): every semantic error throws SpecError with
+/// the JSON pointer of the field. Fills defaults.
+JobSpec parse_job_spec(const nlohmann::json& spec);
+
+/// The analysis name of the contract ("trim", "response", ...).
+std::string to_string(Analysis analysis);
+
+}  // namespace rotorsweep::jobs

@@ -1,0 +1,317 @@
+#include "engine/jobs/RunJob.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "engine/analysis/ConstantCoefficient.hpp"
+#include "engine/analysis/Floquet.hpp"
+#include "engine/analysis/Harmonics.hpp"
+#include "engine/core/KinsolSolver.hpp"
+#include "engine/core/SpecError.hpp"
+#include "engine/core/Units.hpp"
+#include "engine/jobs/JobDefaults.hpp"
+#include "engine/jobs/JobSpec.hpp"
+#include "engine/jobs/SchemaValidator.hpp"
+#include "engine/rotor/RotorTrim.hpp"
+#include "rotorsweep/BuildInfo.hpp"
+
+#include <Eigen/Core>
+#include <sundials/sundials_config.h>
+
+namespace rotorsweep::jobs {
+
+namespace {
+
+using nlohmann::json;
+using units::to_deg;
+
+rotor::RotorConfig make_config(const JobSpec& s) {
+  rotor::RotorConfig c;
+  c.blades = s.rotor.blades;
+  c.solidity = s.rotor.solidity;
+  c.lock_number = s.rotor.lock_number;
+  c.root_cutout = s.rotor.root_cutout;
+  c.tip_loss = s.rotor.tip_loss;
+  c.blade = s.rotor.blade;
+  c.airfoil = s.rotor.airfoil;
+  c.aero = s.aero;
+  c.inflow = s.inflow;
+  c.advance_ratio = s.condition.advance_ratio;
+  c.shaft_angle = s.condition.shaft_angle;
+  for (const auto& e : s.excitation) c.excitation.push_back({e.harmonic, e.amplitude, e.phase});
+  return c;
+}
+
+IntegratorOptions integrator_options(const NumericsSpec& n) {
+  IntegratorOptions o;
+  o.rtol = n.rtol;
+  o.atol = n.atol;
+  o.method = n.bdf ? "bdf" : "adams";
+  return o;
+}
+
+json harmonics_json(const std::vector<double>& samples, int n, double scale = 1.0) {
+  std::vector<double> y(samples);
+  for (double& v : y) v *= scale;
+  const int nmax = std::min<int>(n, static_cast<int>(y.size()) / 2);
+  const Harmonics h = harmonics(y, nmax);
+  return {{"mean", h.steady}, {"cos", h.cosine}, {"sin", h.sine}};
+}
+
+json modes_json(const FloquetResult& r) {
+  json modes = json::array();
+  for (const auto& m : r.modes) {
+    json part = json::object();
+    for (const auto& [k, v] : m.participation) part[k] = v;
+    modes.push_back({{"label", m.label},
+                     {"sigma", m.sigma},
+                     {"frequency_per_rev", m.frequency_per_rev},
+                     {"damping_ratio", m.damping_ratio},
+                     {"multiplier_re", m.multiplier.real()},
+                     {"multiplier_im", m.multiplier.imag()},
+                     {"participation", part}});
+  }
+  return modes;
+}
+
+json trim_json(const JobSpec& s, const rotor::TrimSolution& t, const rotor::RotorModel& model) {
+  const auto& p = t.performance;
+  const double lam_c = s.condition.advance_ratio * std::tan(s.condition.shaft_angle);
+  const double lambda_mean = s.inflow.kind == inflow::InflowKind::kConstant
+                                 ? s.inflow.lambda
+                                 : lam_c + t.inputs.lambda_i;
+  (void)model;
+  return {{"converged", t.converged},
+          {"controls_deg",
+           {{"theta0", to_deg(t.inputs.theta0)},
+            {"theta1c", to_deg(t.inputs.theta1c)},
+            {"theta1s", to_deg(t.inputs.theta1s)}}},
+          {"shaft_deg", {{"alpha_s", to_deg(s.condition.shaft_angle)}, {"phi_s", 0.0}}},
+          {"CT", p.CT},
+          {"CT_sigma", p.CT / s.rotor.solidity},
+          {"CP", p.CQ},
+          {"CH", p.CH},
+          {"CY", p.CY},
+          {"flapping_deg",
+           {{"beta0", to_deg(p.beta0)}, {"beta1c", to_deg(p.beta1c)}, {"beta1s", to_deg(p.beta1s)}}},
+          {"lag_deg",
+           {{"zeta0", to_deg(p.zeta0)}, {"zeta1c", to_deg(p.zeta1c)}, {"zeta1s", to_deg(p.zeta1s)}}},
+          {"lambda_mean", lambda_mean},
+          {"lambda_i", t.inputs.lambda_i},
+          {"residual", t.summary.residual_norm},
+          {"periodicity_defect", t.periodicity_defect}};
+}
+
+json response_json(const JobSpec& s, const rotor::TrimSolution& t,
+                   const rotor::RotorModel& model) {
+  const auto& S = t.samples;
+  const int K = static_cast<int>(S.psi.size());
+  const int H = s.numerics.harmonics;
+  std::vector<double> psi_deg(K), flap(K), lag(K), tor(K);
+  for (int k = 0; k < K; ++k) {
+    psi_deg[k] = to_deg(S.psi[k]);
+    flap[k] = to_deg(S.loads[k].beta);
+    lag[k] = to_deg(S.loads[k].zeta);
+    tor[k] = to_deg(S.loads[k].phi);
+  }
+  std::vector<Eigen::Vector3d> F, M;
+  rotor::hub_loads(model, S, F, M);
+  auto comp = [&](const std::vector<Eigen::Vector3d>& v, int i, double sign) {
+    std::vector<double> y(K);
+    for (int k = 0; k < K; ++k) y[k] = sign * v[k](i);
+    return harmonics_json(y, H);
+  };
+  json hub = {{"frame", "fixed: x aft, y toward the advancing side, z up along the shaft"},
+              {"units", "rotor coefficients (all blades); moments right-hand about the axes"},
+              {"CH", comp(F, 0, 1)},
+              {"CY", comp(F, 1, 1)},
+              {"CT", comp(F, 2, 1)},
+              {"CMx", comp(M, 0, 1)},
+              {"CMy", comp(M, 1, 1)},
+              {"CQ", comp(M, 2, -1)}};
+  auto blade_comp = [&](bool moment, int i) {
+    std::vector<double> y(K);
+    for (int k = 0; k < K; ++k) y[k] = moment ? S.loads[k].moment(i) : S.loads[k].force(i);
+    return harmonics_json(y, H);
+  };
+  json root = {{"frame", "rotating: x radial, y toward the leading edge, z up; about the hub"},
+               {"units", "forces over I_beta Omega^2 / R, moments over I_beta Omega^2, per blade"},
+               {"Fx", blade_comp(false, 0)},
+               {"Fy", blade_comp(false, 1)},
+               {"Fz", blade_comp(false, 2)},
+               {"Mx", blade_comp(true, 0)},
+               {"My", blade_comp(true, 1)},
+               {"Mz", blade_comp(true, 2)}};
+  return {{"psi_deg", psi_deg},
+          {"tip", {{"flap", flap}, {"lag", lag}, {"torsion", tor}}},
+          {"tip_units", "deg: flap angle, lag angle (positive lagging), elastic twist"},
+          {"harmonics",
+           {{"flap_deg", harmonics_json(flap, H)},
+            {"lag_deg", harmonics_json(lag, H)},
+            {"torsion_deg", harmonics_json(tor, H)}}},
+          {"hub_loads", hub},
+          {"root_loads", root}};
+}
+
+int job_threads(const JobSpec& s, const RunOptions& opt) {
+  return s.numerics.threads > 0 ? s.numerics.threads : std::max(1, opt.omp_threads);
+}
+
+/// Equilibrium of a constant-coefficient model (f(x) = 0) by Newton.
+Eigen::VectorXd equilibrium(rotor::RotorModel& model, const NumericsSpec& n, Summary& sum) {
+  const int size = model.size();
+  auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& F) {
+    return model.rhs(0.0, x, F) == 0 && F.allFinite() ? 0 : 1;
+  };
+  KinsolOptions ko;
+  ko.ftol = n.periodic_tolerance;
+  ko.fd_eps = n.fd_eps;
+  KinsolSolver solver(size, residual, ko);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(size);
+  sum = solver.solve(x);
+  return x;
+}
+
+json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
+  json out;
+  rotor::RotorConfig cfg = make_config(s);
+
+  if (s.analysis == Analysis::kModes) {
+    cfg.aerodynamics = false;
+    cfg.advance_ratio = 0.0;
+    cfg.excitation.clear();
+    rotor::RotorModel model(cfg);
+    Summary eq;
+    const Eigen::VectorXd x = equilibrium(model, s.numerics, eq);
+    const FloquetResult r = constant_coefficient_modes(model, x, 0.0, s.numerics.fd_eps);
+    json modes = json::array();
+    for (const auto& m : r.modes) {
+      json part = json::object();
+      for (const auto& [k, v] : m.participation) part[k] = v;
+      modes.push_back({{"label", m.label},
+                       {"frequency_per_rev", m.frequency_per_rev},
+                       {"sigma", m.sigma},
+                       {"damping_ratio", m.damping_ratio},
+                       {"participation", part}});
+    }
+    out["modes"] = modes;
+    summary = eq;
+    summary.absorb(r.summary);
+    summary.message = "in vacuo rotating modes about the equilibrium at zero pitch";
+    return out;
+  }
+
+  rotor::RotorModel model(cfg);
+  rotor::TrimProblem problem;
+  problem.wind_tunnel = s.trim.type == TrimType::kWindTunnel;
+  problem.CT_target = s.condition.CT;
+  problem.beta1c_target = s.trim.beta1c_target;
+  problem.beta1s_target = s.trim.beta1s_target;
+  rotor::RotorInputs guess;
+  guess.theta0 = s.trim.theta0;
+  guess.theta1c = s.trim.theta1c;
+  guess.theta1s = s.trim.theta1s;
+  rotor::TrimOptions topt;
+  topt.integ = integrator_options(s.numerics);
+  topt.tolerance = std::min(s.trim.tolerance, s.numerics.periodic_tolerance);
+  topt.max_iterations = std::max(s.trim.max_iterations, s.numerics.max_iterations);
+  topt.transient_periods = s.numerics.transient_periods;
+  topt.samples = s.numerics.output_points;
+  topt.fd_eps = s.numerics.fd_eps;
+  const rotor::TrimSolution trim = rotor::trim_rotor(model, problem, guess, topt);
+  summary = trim.summary;
+  out["trim"] = trim_json(s, trim, model);
+  if (!trim.converged) {
+    throw PhysicsError("trim did not converge: " + trim.summary.termination + " (" +
+                       trim.summary.message + "), residual " +
+                       std::to_string(trim.summary.residual_norm));
+  }
+  if (s.analysis == Analysis::kResponse) out["response"] = response_json(s, trim, model);
+
+  if (s.analysis == Analysis::kDamping) {
+    const bool constant = model.period() == 0.0;
+    const bool eigen = s.numerics.stability == StabilityMethod::kEigen ||
+                       (s.numerics.stability == StabilityMethod::kAuto && constant);
+    if (eigen && !constant) {
+      throw SpecError("/numerics/stability_method",
+                      "eigen needs constant coefficients (hover without cyclic pitch)");
+    }
+    FloquetResult r;
+    if (eigen) {
+      r = constant_coefficient_modes(model, trim.x0, 0.0, s.numerics.fd_eps);
+    } else {
+      FloquetOptions fo;
+      fo.integ = integrator_options(s.numerics);
+      fo.fd_eps = s.numerics.fd_eps;
+      fo.threads = job_threads(s, opt);
+      r = floquet(model, trim.x0, fo);
+    }
+    summary.absorb(r.summary);
+    out["damping"] = {{"method", eigen ? "eigen" : "floquet"},
+                      {"modes", modes_json(r)},
+                      {"determinant", r.determinant}};
+  }
+  return out;
+}
+
+}  // namespace
+
+void validate_job(const nlohmann::json& spec) {
+  validate_against_schema(spec, SchemaKind::kJob);
+  const JobSpec s = parse_job_spec(spec);
+  rotor::RotorModel check(make_config(s));  // spring sizing errors are spec errors
+  (void)check;
+}
+
+nlohmann::json normalize_job(const nlohmann::json& spec) {
+  validate_job(spec);
+  return with_defaults(spec);
+}
+
+nlohmann::json run_job(const nlohmann::json& spec, const RunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  validate_job(spec);
+  const JobSpec s = parse_job_spec(spec);
+  json result = {{"schema", "rotorsweep.result/1"},
+                 {"analysis", spec.at("analysis")},
+                 {"engine", {{"version", engine_version()}, {"model_version", model_version()}}}};
+  Summary summary;
+  try {
+    json physics = run_analysis(s, options, summary);
+    result["status"] = "ok";
+    result.update(physics);
+  } catch (const SpecError&) {
+    throw;
+  } catch (const std::exception& e) {
+    result["status"] = "failed";
+    result["error"] = e.what();
+    if (summary.termination == "ok") summary.termination = "failed";
+    if (summary.message.empty()) summary.message = e.what();
+  }
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result["summary"] = summary.to_json();
+  return result;
+}
+
+std::string engine_version() { return build::kVersion; }
+std::string model_version() { return build::kModelVersion; }
+
+nlohmann::json engine_info() {
+  const std::string eigen = std::to_string(EIGEN_WORLD_VERSION) + "." +
+                            std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                            std::to_string(EIGEN_MINOR_VERSION);
+  const std::string nl = std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
+                         std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
+                         std::to_string(NLOHMANN_JSON_VERSION_PATCH);
+  return {{"version", build::kVersion},
+          {"model_version", build::kModelVersion},
+          {"git_commit", build::kGitCommit},
+          {"git_dirty", build::kGitDirty},
+          {"compiler", build::kCompiler},
+          {"cxx_flags", build::kCxxFlags},
+          {"build_type", build::kBuildType},
+          {"libraries",
+           {{"eigen", eigen}, {"sundials", SUNDIALS_VERSION}, {"nlohmann_json", nl}}}};
+}
+
+}  // namespace rotorsweep::jobs

@@ -1,0 +1,49 @@
+#pragma once
+/// \file RotorConfig.hpp
+/// Immutable description of a rotor model and the inputs a trim may change.
+
+#include <vector>
+
+#include "engine/aero/AeroParams.hpp"
+#include "engine/inflow/InflowParams.hpp"
+#include "engine/structure/RigidBladeParams.hpp"
+
+namespace rotorsweep::rotor {
+
+/// One N/rev pitch input added to every blade: amplitude cos(harmonic psi_m - phase).
+struct PitchExcitation {
+  int harmonic = 4;
+  double amplitude = 0.0;  ///< rad
+  double phase = 0.0;      ///< rad
+};
+
+/// Everything that defines the equations of motion (never changes during an analysis).
+struct RotorConfig {
+  int blades = 4;             ///< N
+  double solidity = 0.07;     ///< sigma
+  double lock_number = 5.5;   ///< gamma
+  double root_cutout = 0.0;   ///< lift starts at max(root_cutout, hinge_offset)
+  double tip_loss = 1.0;      ///< B: lift out to B, drag out to the tip
+  structure::RigidBladeParams blade;
+  aero::AirfoilParams airfoil;
+  aero::AeroOptions aero;
+  inflow::InflowParams inflow;
+  double advance_ratio = 0.0;  ///< mu
+  double shaft_angle = 0.0;    ///< alpha_s, rad, positive forward
+  std::vector<PitchExcitation> excitation;
+  bool aerodynamics = true;    ///< false: in vacuo (rotating natural modes)
+  /// Blades carried in the state vector. 1: the reference blade (all blades alike in a
+  /// periodic steady state with algebraic inflow); N: every blade, for multi-blade
+  /// analyses and dynamic inflow shared by the blades.
+  int simulated_blades = 1;
+};
+
+/// Inputs a trim iterates on.
+struct RotorInputs {
+  double theta0 = 0.0;    ///< collective pitch at r = 0, rad
+  double theta1c = 0.0;   ///< lateral cyclic, rad
+  double theta1s = 0.0;   ///< longitudinal cyclic, rad
+  double lambda_i = 0.0;  ///< mean induced inflow (uniform / linear inflow)
+};
+
+}  // namespace rotorsweep::rotor

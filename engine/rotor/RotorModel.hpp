@@ -1,0 +1,72 @@
+#pragma once
+/// \file RotorModel.hpp
+/// Assembly of blades, section aerodynamics and inflow into one first-order system.
+///
+/// State layout (offsets fixed at construction): for each simulated blade m, its
+/// coordinates q then their rates q'; then the aerodynamic states of every station of every
+/// blade; then the inflow states (none for the algebraic models of this version). Blade m
+/// sits at azimuth psi_m = psi + 2 pi m / N.
+
+#include <memory>
+#include <vector>
+
+#include "engine/aero/QuasiSteady.hpp"
+#include "engine/core/OdeSystem.hpp"
+#include "engine/inflow/AlgebraicInflow.hpp"
+#include "engine/rotor/BladeLoads.hpp"
+#include "engine/rotor/RotorConfig.hpp"
+#include "engine/structure/RigidBlade.hpp"
+
+namespace rotorsweep::rotor {
+
+class RotorModel final : public OdeSystem {
+ public:
+  explicit RotorModel(const RotorConfig& config);
+
+  int size() const override { return size_; }
+  int rhs(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override;
+  const std::vector<StateInfo>& states() const override { return states_; }
+  double period() const override;
+  std::unique_ptr<OdeSystem> clone() const override;
+
+  const RotorConfig& config() const { return config_; }
+  const structure::RigidBlade& blade() const { return blade_; }
+  const inflow::AlgebraicInflow& inflow() const { return inflow_; }
+  const RotorInputs& inputs() const { return inputs_; }
+  void set_inputs(const RotorInputs& inputs) { inputs_ = inputs; }
+
+  /// Blade pitch (controls + excitation) at blade azimuth psi_m.
+  structure::PitchInput pitch_input(double psi_m) const;
+  /// Loads blade `m` (simulated) puts on the hub at azimuth psi, state x.
+  BladeLoads blade_loads(double psi, const Eigen::VectorXd& x, int m) const;
+  /// Offset of blade m's coordinates in the state vector.
+  int blade_offset(int m) const { return m * 2 * ndof_; }
+  int num_dofs() const { return ndof_; }
+  /// Coefficient factor sigma a / gamma (blade force over I_beta Omega^2 / R -> C per blade).
+  double coefficient_factor() const;
+
+ private:
+  struct Station {
+    double r, weight;
+    bool lifting;
+  };
+  /// Mass matrix and right side of blade m: M q'' = f. Also returns aero loads per station
+  /// through `loads` when non-null.
+  void blade_equations(double psi_m, const structure::DofVec& q, const structure::DofVec& qd,
+                       structure::DofMat& M, structure::DofVec& f,
+                       std::vector<aero::SectionLoads>* loads,
+                       std::vector<structure::PointKinematics>* kin) const;
+  Eigen::Vector3d air_velocity(double r, double psi_m) const;
+
+  RotorConfig config_;
+  structure::RigidBlade blade_;
+  aero::QuasiSteady section_;
+  inflow::AlgebraicInflow inflow_;
+  RotorInputs inputs_;
+  std::vector<Station> stations_;
+  std::vector<StateInfo> states_;
+  int ndof_ = 0;
+  int size_ = 0;
+};
+
+}  // namespace rotorsweep::rotor

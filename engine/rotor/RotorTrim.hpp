@@ -1,0 +1,55 @@
+#pragma once
+/// \file RotorTrim.hpp
+/// Trim: the periodic steady state together with the controls and inflow that meet the
+/// targets, solved as one Newton problem (KINSOL).
+///
+/// Unknowns u = [x0; controls being trimmed; lambda_i (momentum inflow)], residuals
+///   periodicity  x(2 pi; x0, u) - x0 = 0      (hover, constant coefficients: f(x0) = 0)
+///   thrust       CT(u) - CT_target = 0         (wind_tunnel)
+///   flapping     beta1c - target, beta1s - target = 0  (wind_tunnel)
+///   inflow       lambda_i - lambda_momentum(CT) = 0   (uniform / linear inflow)
+/// so the periodic response, the trim and the inflow converge together (no nested loops).
+/// In hover with zero flapping targets the cyclic is zero by symmetry and only
+/// (theta0, lambda_i) are trimmed, keeping constant coefficients.
+
+#include <Eigen/Dense>
+
+#include "engine/core/CvodeIntegrator.hpp"
+#include "engine/core/Summary.hpp"
+#include "engine/rotor/PeriodicState.hpp"
+#include "engine/rotor/RotorModel.hpp"
+
+namespace rotorsweep::rotor {
+
+struct TrimProblem {
+  bool wind_tunnel = false;  ///< false: fixed controls (only x0 and lambda_i are unknowns)
+  double CT_target = 0.0;
+  double beta1c_target = 0.0, beta1s_target = 0.0;  ///< rad
+};
+
+struct TrimOptions {
+  IntegratorOptions integ;
+  double tolerance = 1e-8;     ///< residual max-norm (rad, rad per rev, CT)
+  int max_iterations = 30;
+  int transient_periods = 2;   ///< revolutions integrated from the guess before Newton
+  int samples = 72;            ///< azimuth samples per rev for loads and harmonics
+  double fd_eps = 1e-6;
+};
+
+struct TrimSolution {
+  bool converged = false;
+  RotorInputs inputs;          ///< trimmed controls and inflow
+  Eigen::VectorXd x0;          ///< periodic state at psi = 0 (or equilibrium)
+  PeriodicSamples samples;     ///< the periodic solution over one revolution
+  RotorPerformance performance;
+  double periodicity_defect = 0.0;
+  Summary summary;
+};
+
+/// Trims `model` starting from `guess` (its controls are the initial guess). The model's
+/// inputs are left at the solution. Never throws for non-convergence (converged = false,
+/// summary.termination says why); throws PhysicsError when an integration fails outright.
+TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const RotorInputs& guess,
+                        const TrimOptions& options);
+
+}  // namespace rotorsweep::rotor

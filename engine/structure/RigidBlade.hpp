@@ -1,0 +1,100 @@
+#pragma once
+/// \file RigidBlade.hpp
+/// Spring-restrained rigid blade with flap, lag and feathering (torsion) degrees of freedom.
+///
+/// Hinge sequence from the hub outward: flap hinge, lag hinge (coincident, at radius e),
+/// feathering bearing. The blade outboard of e is rigid with uniform mass; each section has
+/// its mass at two chordwise points that reproduce the cg offset x_I and the radius of
+/// gyration k_m about the feathering axis. Springs at the hinges are sized so that each dof
+/// alone has the requested rotating frequency at zero pitch (centrifugal stiffness is
+/// computed from the same kinematics). The flap and lag springs rotate with a fraction R of
+/// the root pitch (Ormiston-Hodges structural flap-lag coupling).
+///
+/// Generalized coordinates q: the active subset of (beta, zeta, phi), with phi the elastic
+/// twist at the feathering bearing. Blade angles a = (beta, zeta, theta) with
+/// theta = theta_c(psi) + phi - K_P_beta beta - K_P_zeta zeta (pitch-flap and pitch-lag
+/// couplings are kinematic). Held dofs: beta = precone, zeta = 0, phi = 0.
+///
+/// Equations (nondimensional, Omega = 1, masses over I_beta / R^3 so the flap inertia about
+/// the hinge is 1): M(q) q'' = f(psi, q, q') + Q_ext, from d'Alembert's principle in the
+/// rotating frame: sum over mass points of m J^T (a_rel + 2 z x v + z x (z x p)). With
+/// small_angle the inertial loads are replaced by their linearization about the undeflected
+/// blade (constant mass, gyroscopic and centrifugal-stiffness matrices: the textbook linear
+/// equations) and point kinematics are taken to first order in the blade angles.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "engine/structure/BladeKinematics.hpp"
+#include "engine/structure/RigidBladeParams.hpp"
+
+namespace rotorsweep::structure {
+
+class RigidBlade {
+ public:
+  /// Throws SpecError (pointer under /rotor/blade) when a requested frequency is below the
+  /// centrifugal stiffening of its dof, which would need a negative spring.
+  explicit RigidBlade(const RigidBladeParams& params);
+
+  const RigidBladeParams& params() const { return params_; }
+  int num_dofs() const { return ndof_; }
+  /// Names of the generalized coordinates in order ("flap", "lag", "torsion").
+  const std::vector<std::string>& dof_names() const { return dof_names_; }
+  /// Index of a dof in q, or -1 when held.
+  int dof_index(const std::string& name) const;
+  /// Typical magnitude of each coordinate (rad), for finite-difference steps.
+  double dof_scale(int i) const { return 0.01 + 0.0 * i; }
+
+  /// Angles, rates and acceleration bias from the coordinates and the pitch input.
+  BladeAngles angles(const DofVec& q, const DofVec& qd, const PitchInput& pitch) const;
+  /// da/dq (3 x ndof), constant.
+  const Jac3& angle_map() const { return A_; }
+
+  /// Kinematics of the point at radius r (>= e) and chordwise offset y (over R, positive
+  /// toward the leading edge) from the feathering axis. `frame` is the flap-lag frame
+  /// (before pitch); the section frame is frame * Rx(pitch).
+  void point(double r, double y, const BladeAngles& ang, PointKinematics& out) const;
+
+  /// Mass matrix and the generalized force of springs, dampers and inertial terms not
+  /// proportional to q'': M q'' = f + Q_ext.
+  void structural(const BladeAngles& ang, const DofVec& q, const DofVec& qd, DofMat& M,
+                  DofVec& f) const;
+
+  /// Sum over the blade of m * (inertial acceleration) and of p x m * acceleration, about
+  /// the hub center, rotating frame, for given q'' (force summation of root loads).
+  void inertial_resultant(const BladeAngles& ang, const DofVec& qdd, Vec3& force,
+                          Vec3& moment) const;
+
+  /// Spring constants (per unit angle, over I_beta Omega^2): flap, lag, torsion.
+  const std::array<double, 3>& springs() const { return spring_; }
+  /// Generalized inertia at zero deflection of each angle (flap, lag, pitch).
+  const std::array<double, 3>& angle_inertia() const { return inertia0_; }
+  /// Blade mass outboard of the hinge (over I_beta / R^2) and its first moment about the
+  /// hub center (over I_beta / R).
+  double mass() const { return mass_; }
+
+ private:
+  struct MassPoint {
+    double s, y, m, twist;  ///< span from hinge, chord offset, mass, local twist angle
+  };
+  /// Position, dp/da (columns) and second-derivative contraction for one point.
+  void exact_point(double s, double y, double twist, const BladeAngles& ang, Vec3& p,
+                   Mat3& Pa, Vec3& hess_rate, Mat3& frame_fl) const;
+  Vec3 spring_force(const Vec3& a) const;  ///< -dV/da in angle space
+
+  RigidBladeParams params_;
+  int ndof_ = 0;
+  std::vector<std::string> dof_names_;
+  Jac3 A_;
+  std::array<int, 3> index_{-1, -1, -1};  ///< position in q of flap, lag, torsion
+  std::vector<MassPoint> mass_points_;
+  std::array<double, 3> spring_{0, 0, 0};
+  std::array<double, 3> inertia0_{0, 0, 0};
+  std::array<double, 3> damper_{0, 0, 0};
+  double mass_ = 0.0;
+  // Linearized inertial operator about a = 0 in angle space (small_angle).
+  Mat3 M0_ = Mat3::Zero(), C0_ = Mat3::Zero(), K0_ = Mat3::Zero();
+};
+
+}  // namespace rotorsweep::structure
