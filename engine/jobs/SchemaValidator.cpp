@@ -6,6 +6,12 @@
 /// the schema JSON (properties, additionalProperties, items, $ref, allOf/anyOf/oneOf,
 /// then/else).
 
+// GCC 12 reports a false -Wrestrict inside std::string::replace as inlined into valijson's
+// json_pointer.hpp (GCC bug 105651); it is not in this code, so it is silenced for this file.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
 #include "engine/jobs/SchemaValidator.hpp"
 
 #include <algorithm>
