@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -79,11 +80,20 @@ Outcome run_rotorsweep(const std::vector<std::string>& args, const ScratchDir& s
                        int timeout_s = 120) {
   const fs::path out = scratch.path() / "stdout.txt";
   const fs::path err = scratch.path() / "stderr.txt";
-  std::string command = "timeout " + std::to_string(timeout_s) + " " + shell_quote(ROTORSWEEP_EXE);
+  // Built by appending only: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+  std::string command = "timeout ";
+  command += std::to_string(timeout_s);
+  command += ' ';
+  command += shell_quote(ROTORSWEEP_EXE);
   for (const std::string& a : args) {
-    command += " " + shell_quote(a);
+    command += ' ';
+    command += shell_quote(a);
   }
-  command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string()) + " </dev/null";
+  command += " >";
+  command += shell_quote(out.string());
+  command += " 2>";
+  command += shell_quote(err.string());
+  command += " </dev/null";
   const int status = std::system(command.c_str());
   Outcome outcome;
   if (status != -1 && WIFEXITED(status)) {
@@ -204,8 +214,11 @@ TEST_P(CliInput, MalformedJsonGivesLineAndColumn) {
              "  \"rotor\": {}\n}\n");
   const Outcome o = run_rotorsweep({GetParam(), file.string()}, scratch);
   EXPECT_EQ(o.exit_code, 2) << "stderr: " << o.err;
-  EXPECT_NE(o.err.find("line 3"), std::string::npos) << "stderr: " << o.err;
-  EXPECT_NE(lower(o.err).find("column"), std::string::npos) << "stderr: " << o.err;
+  // Either words ("line 3, column 22") or the compiler style ("file:3:22").
+  const bool words =
+      o.err.find("line 3") != std::string::npos && lower(o.err).find("column") != std::string::npos;
+  const bool compiler_style = std::regex_search(o.err, std::regex(":3:[0-9]+"));
+  EXPECT_TRUE(words || compiler_style) << "no line/column in stderr: " << o.err;
 }
 
 TEST_P(CliInput, MissingFileGivesCode2AndNamesTheFile) {
