@@ -1,0 +1,294 @@
+/// \file Store.cpp
+#include "scheduler/Store.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "rotorsweep/BuildInfo.hpp"
+#include "scheduler/CanonicalJson.hpp"
+#include "scheduler/Sha256.hpp"
+#include "scheduler/StoreSchema.hpp"
+#include "scheduler/SystemFacts.hpp"
+
+namespace rotorsweep::sched {
+namespace {
+
+std::string info_text(const nlohmann::json& info, const char* name) {
+  const auto it = info.find(name);
+  if (it == info.end() || it->is_null()) return "";
+  return it->is_string() ? it->get<std::string>() : it->dump();
+}
+
+std::string library_version(const nlohmann::json& info, const char* name) {
+  const auto libs = info.find("libraries");
+  if (libs == info.end() || !libs->is_object()) return "";
+  return info_text(*libs, name);
+}
+
+}  // namespace
+
+std::string study_view_name(const std::string& study_name) {
+  std::string out = "study_";
+  for (char c : study_name) {
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+    out.push_back(ok ? c : '_');
+  }
+  return out;
+}
+
+Store::Store(std::unique_ptr<Database> db) : db_(std::move(db)) {}
+Store::Store(Store&&) noexcept = default;
+Store& Store::operator=(Store&&) noexcept = default;
+Store::~Store() { rollback(); }
+
+Store Store::open_for_writing(const std::string& path, int busy_timeout_ms) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  Store store(std::make_unique<Database>(path, Database::Mode::read_write, busy_timeout_ms));
+  migrate_store(store.db());
+  return store;
+}
+
+Store Store::open_read_only(const std::string& path, int busy_timeout_ms) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error("no database \"" + path + "\"");
+  Store store(std::make_unique<Database>(path, Database::Mode::read_only, busy_timeout_ms));
+  check_store_readable(store.db());
+  return store;
+}
+
+Statement& Store::cached(std::unique_ptr<Statement>& slot, const char* sql) {
+  if (!slot) slot = std::make_unique<Statement>(db_->prepare(sql));
+  slot->reset();
+  return *slot;
+}
+
+void Store::begin_immediate() {
+  db_->exec("BEGIN IMMEDIATE");
+  in_transaction_ = true;
+}
+
+void Store::commit() {
+  db_->exec("COMMIT");
+  in_transaction_ = false;
+}
+
+void Store::rollback() noexcept {
+  if (db_ && in_transaction_) sqlite3_exec(db_->handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+  in_transaction_ = false;
+}
+
+std::int64_t Store::insert_run(const RunRecord& run) {
+  Statement st = db_->prepare(
+      "INSERT INTO runs(command_line, study, study_hash, started_at, host, user_tag, workers, "
+      "omp_threads, rotorsweep_version) VALUES(?,?,?,?,?,?,?,?,?)");
+  st.bind(1, run.command_line).bind(2, run.study).bind(3, run.study_hash);
+  st.bind(4, now_iso8601_utc()).bind(5, run.host);
+  if (run.user_tag.empty()) {
+    st.bind_null(6);
+  } else {
+    st.bind(6, run.user_tag);
+  }
+  st.bind(7, run.workers).bind(8, run.omp_threads).bind(9, build::kVersion);
+  st.run();
+  return sqlite3_last_insert_rowid(db_->handle());
+}
+
+void Store::finish_run(std::int64_t run_id, const RunOutcome& outcome) {
+  Statement st = db_->prepare(
+      "UPDATE runs SET ended_at = ?, status = ?, exit_code = ?, points = ?, cached = ?, "
+      "computed_ok = ?, computed_failed = ? WHERE run_id = ?");
+  st.bind(1, now_iso8601_utc()).bind(2, outcome.status).bind(3, outcome.exit_code);
+  st.bind(4, static_cast<std::int64_t>(outcome.points));
+  st.bind(5, static_cast<std::int64_t>(outcome.cached));
+  st.bind(6, static_cast<std::int64_t>(outcome.computed_ok));
+  st.bind(7, static_cast<std::int64_t>(outcome.computed_failed)).bind(8, run_id);
+  st.run();
+}
+
+std::string Store::study_view_sql(const Study& study, std::int64_t study_id,
+                                  const std::string& view_name) {
+  std::string sql = "CREATE VIEW " + sql_identifier(view_name) + " AS\nSELECT sp.point_index";
+  for (const Axis& axis : study.axes()) {
+    sql += ",\n  json_extract(sp.axis_values, " + sql_quote("$.\"" + axis.label + "\"") + ") AS " +
+           sql_identifier(axis.label);
+  }
+  int n = 0;
+  for (const StudyOutput& out : study.outputs()) {
+    sql +=
+        ",\n  " +
+        out.selector.to_sql("r.result", std::string("o").append(std::to_string(n++)).append("_")) +
+        " AS " + sql_identifier(out.name);
+  }
+  sql +=
+      ",\n  COALESCE(j.status, 'pending') AS status,\n  j.error AS error,\n  sp.job_key AS "
+      "job_key\nFROM study_points sp\nLEFT JOIN jobs j ON j.job_key = sp.job_key\n"
+      "LEFT JOIN results r ON r.job_key = sp.job_key AND j.status = 'ok'\nWHERE sp.study_id = " +
+      std::to_string(study_id);
+  return sql;
+}
+
+std::int64_t Store::save_study(const Study& study, const std::vector<PointKey>& points,
+                               const std::string& points_hash, std::int64_t run_id) {
+  const std::string now = now_iso8601_utc();
+  std::int64_t study_id = 0;
+  std::string old_hash;
+  std::string old_points_hash;
+  std::string view;
+  {
+    Statement st = db_->prepare(
+        "SELECT study_id, definition_hash, points_hash, view_name FROM studies WHERE name = ?");
+    st.bind(1, study.name());
+    if (st.step()) {
+      study_id = st.column_int(0);
+      old_hash = st.column_text(1);
+      old_points_hash = st.column_text(2);
+      view = st.column_text(3);
+    }
+  }
+  if (study_id != 0 && old_hash == study.hash() && old_points_hash == points_hash) {
+    Statement st =
+        db_->prepare("UPDATE studies SET last_run_id = ?, updated_at = ? WHERE study_id = ?");
+    st.bind(1, run_id).bind(2, now).bind(3, study_id).run();
+    return study_id;
+  }
+  nlohmann::json axes = nlohmann::json::array();
+  for (const Axis& a : study.axes()) axes.push_back({{"label", a.label}, {"path", a.path}});
+  nlohmann::json outputs = nlohmann::json::array();
+  for (const StudyOutput& o : study.outputs()) {
+    outputs.push_back({{"name", o.name}, {"select", o.selector.text()}});
+  }
+  if (study_id == 0) {
+    view = study_view_name(study.name());
+    {
+      Statement taken = db_->prepare("SELECT 1 FROM studies WHERE view_name = ?");
+      taken.bind(1, view);
+      if (taken.step()) view.append("_").append(Sha256::hex(study.name()).substr(0, 8));
+    }
+    Statement st = db_->prepare(
+        "INSERT INTO studies(name, description, definition, definition_hash, points_hash, axes, "
+        "outputs, num_points, view_name, created_at, updated_at, last_run_id) "
+        "VALUES(?,?,?,?,?,?,?,?,?,?,?,?)");
+    st.bind(1, study.name()).bind(2, study.description()).bind(3, study.definition().dump());
+    st.bind(4, study.hash()).bind(5, points_hash).bind(6, axes.dump()).bind(7, outputs.dump());
+    st.bind(8, static_cast<std::int64_t>(points.size())).bind(9, view).bind(10, now);
+    st.bind(11, now).bind(12, run_id);
+    st.run();
+    study_id = sqlite3_last_insert_rowid(db_->handle());
+  } else {
+    Statement st = db_->prepare(
+        "UPDATE studies SET description = ?, definition = ?, definition_hash = ?, points_hash = ?, "
+        "axes = ?, outputs = ?, num_points = ?, updated_at = ?, last_run_id = ? WHERE study_id = "
+        "?");
+    st.bind(1, study.description()).bind(2, study.definition().dump()).bind(3, study.hash());
+    st.bind(4, points_hash).bind(5, axes.dump()).bind(6, outputs.dump());
+    st.bind(7, static_cast<std::int64_t>(points.size())).bind(8, now).bind(9, run_id);
+    st.bind(10, study_id);
+    st.run();
+    Statement del = db_->prepare("DELETE FROM study_points WHERE study_id = ?");
+    del.bind(1, study_id).run();
+  }
+  Statement ins = db_->prepare(
+      "INSERT INTO study_points(study_id, point_index, axis_values, job_key) VALUES(?,?,?,?)");
+  for (const PointKey& p : points) {
+    ins.reset();
+    ins.bind(1, study_id).bind(2, static_cast<std::int64_t>(p.index));
+    ins.bind(3, study.axis_values(p.index).dump()).bind(4, p.key);
+    ins.run();
+  }
+  db_->exec("DROP VIEW IF EXISTS " + sql_identifier(view));
+  db_->exec(study_view_sql(study, study_id, view));
+  return study_id;
+}
+
+bool Store::record_job(const JobRecord& r, bool force) {
+  const std::string now = r.ended_at.empty() ? now_iso8601_utc() : r.ended_at;
+  Statement& job = cached(
+      upsert_job_,
+      "INSERT INTO jobs(job_key, kind, analysis, model_version, spec, spec_hash, status, error, "
+      "attempts, first_run_id, last_run_id, created_at, updated_at) "
+      "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?10, ?11, ?11) "
+      "ON CONFLICT(job_key) DO UPDATE SET status = excluded.status, error = excluded.error, "
+      "attempts = jobs.attempts + excluded.attempts, last_run_id = excluded.last_run_id, "
+      "updated_at = excluded.updated_at WHERE jobs.status <> 'ok' OR ?12");
+  job.bind(1, r.key).bind(2, r.kind);
+  if (r.analysis.empty()) {
+    job.bind_null(3);
+  } else {
+    job.bind(3, r.analysis);
+  }
+  job.bind(4, r.model_version).bind(5, r.spec).bind(6, Sha256::hex(r.spec)).bind(7, r.status);
+  if (r.status == "ok") {
+    job.bind_null(8);
+  } else {
+    job.bind(8, r.error);
+  }
+  job.bind(9, r.attempts).bind(10, r.run_id).bind(11, now).bind(12, force ? 1 : 0);
+  job.run();
+  if (db_->changes() == 0) return false;  // already ok (another run finished it first)
+
+  Statement& res = cached(upsert_result_,
+                          "INSERT INTO results(job_key, result) VALUES(?, ?) "
+                          "ON CONFLICT(job_key) DO UPDATE SET result = excluded.result");
+  res.bind(1, r.key).bind(2, r.result).run();
+
+  Statement& prov = cached(
+      upsert_provenance_,
+      "INSERT OR REPLACE INTO provenance(job_key, run_id, engine_version, model_version, "
+      "git_commit, git_dirty, compiler, cxx_flags, build_type, eigen_version, sundials_version, "
+      "sqlite_version, nlohmann_json_version, host, workers, omp_threads, started_at, ended_at, "
+      "wall_s, cpu_s, solver_wall_s, solver_summary, engine_info) "
+      "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+  const nlohmann::json& info = r.engine_info;
+  prov.bind(1, r.key).bind(2, r.run_id).bind(3, info_text(info, "version"));
+  prov.bind(4, r.model_version).bind(5, info_text(info, "git_commit"));
+  const auto dirty = info.find("git_dirty");
+  if (dirty != info.end() && dirty->is_boolean()) {
+    prov.bind(6, dirty->get<bool>() ? 1 : 0);
+  } else if (dirty != info.end() && dirty->is_number_integer()) {
+    prov.bind(6, dirty->get<int>());
+  } else {
+    prov.bind_null(6);
+  }
+  prov.bind(7, info_text(info, "compiler")).bind(8, info_text(info, "cxx_flags"));
+  prov.bind(9, info_text(info, "build_type")).bind(10, library_version(info, "eigen"));
+  prov.bind(11, library_version(info, "sundials")).bind(12, sqlite3_libversion());
+  prov.bind(13, library_version(info, "nlohmann_json")).bind(14, r.host).bind(15, r.workers);
+  prov.bind(16, r.omp_threads).bind(17, r.started_at).bind(18, r.ended_at).bind(19, r.wall_s);
+  prov.bind(20, r.cpu_s);
+  if (r.solver_wall_s >= 0) {
+    prov.bind(21, r.solver_wall_s);
+  } else {
+    prov.bind_null(21);
+  }
+  if (r.solver_summary.is_null()) {
+    prov.bind_null(22);
+  } else {
+    prov.bind(22, r.solver_summary.dump());
+  }
+  prov.bind(23, info.dump());
+  prov.run();
+  return true;
+}
+
+std::optional<CachedJob> Store::find_job(const std::string& key) {
+  Statement& st = cached(
+      find_job_, "SELECT status, error, model_version, attempts FROM jobs WHERE job_key = ?");
+  st.bind(1, key);
+  if (!st.step()) return std::nullopt;
+  CachedJob out;
+  out.status = st.column_text(0);
+  out.error = st.column_text(1);
+  out.model_version = st.column_text(2);
+  out.attempts = static_cast<int>(st.column_int(3));
+  st.reset();
+  return out;
+}
+
+std::string Store::study_view(const std::string& name) {
+  Statement st = db_->prepare("SELECT view_name FROM studies WHERE name = ?");
+  st.bind(1, name);
+  return st.step() ? st.column_text(0) : "";
+}
+
+}  // namespace rotorsweep::sched

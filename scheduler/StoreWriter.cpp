@@ -1,0 +1,152 @@
+/// \file StoreWriter.cpp
+#include "scheduler/StoreWriter.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+namespace rotorsweep::sched {
+
+StoreWriter::StoreWriter(const std::string& path, bool force, std::size_t max_batch)
+    : store_(Store::open_for_writing(path)), force_(force), max_batch_(max_batch) {
+  thread_ = std::thread([this] { loop(); });
+}
+
+StoreWriter::~StoreWriter() { stop(); }
+
+void StoreWriter::submit(JobRecord record) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopping_) throw std::logic_error("StoreWriter::submit after stop");
+    queue_.emplace_back(std::move(record));
+    ++submitted_;
+  }
+  wake_.notify_one();
+}
+
+void StoreWriter::run_sync(std::function<void(Store&)> task) {
+  auto done = std::make_shared<std::promise<void>>();
+  std::future<void> result = done->get_future();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopping_) throw std::logic_error("StoreWriter::run_sync after stop");
+    queue_.emplace_back(Task{std::move(task), done});
+    ++submitted_;
+  }
+  wake_.notify_one();
+  result.get();
+}
+
+void StoreWriter::flush() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const std::uint64_t target = submitted_;
+  progressed_.wait(lock, [&] { return processed_ >= target; });
+}
+
+void StoreWriter::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_one();
+  if (thread_.joinable()) thread_.join();
+}
+
+std::uint64_t StoreWriter::committed() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return committed_records_;
+}
+
+std::uint64_t StoreWriter::skipped_already_ok() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return skipped_;
+}
+
+std::uint64_t StoreWriter::transactions() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return transactions_;
+}
+
+std::optional<std::string> StoreWriter::error() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return error_;
+}
+
+void StoreWriter::loop() {
+  std::vector<Item> batch;
+  while (true) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [&] { return !queue_.empty() || stopping_; });
+      if (queue_.empty()) return;  // stopping and drained
+      // Records are batched together; a task gets a transaction of its own.
+      while (!queue_.empty() && batch.size() < max_batch_) {
+        const bool is_task = std::holds_alternative<Task>(queue_.front());
+        if (is_task && !batch.empty()) break;
+        batch.push_back(std::move(queue_.front()));
+        queue_.pop_front();
+        if (is_task) break;
+      }
+    }
+    std::uint64_t records = 0;
+    std::uint64_t skipped = 0;
+    bool ok = true;
+    std::exception_ptr failure;
+    bool have_error = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      have_error = error_.has_value();
+    }
+    if (have_error) {
+      ok = false;  // after a write error nothing more is written; waiters are released
+      failure = std::make_exception_ptr(std::runtime_error("store writer stopped: earlier error"));
+    } else {
+      try {
+        store_.begin_immediate();
+        for (Item& item : batch) {
+          if (auto* record = std::get_if<JobRecord>(&item)) {
+            if (!store_.record_job(*record, force_)) ++skipped;
+            ++records;
+          } else {
+            std::get<Task>(item).fn(store_);
+          }
+        }
+        store_.commit();
+      } catch (...) {
+        store_.rollback();
+        failure = std::current_exception();
+        ok = false;
+        try {
+          throw;
+        } catch (const std::exception& e) {
+          // A task's own failure is reported to its caller; a record failure stops writing.
+          if (!std::holds_alternative<Task>(batch.front())) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (!error_) error_ = e.what();
+          }
+        }
+      }
+    }
+    for (Item& item : batch) {
+      if (auto* task = std::get_if<Task>(&item)) {
+        if (ok) {
+          task->done->set_value();
+        } else {
+          task->done->set_exception(failure);
+        }
+      }
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      processed_ += batch.size();
+      if (ok) {
+        committed_records_ += records;
+        skipped_ += skipped;
+        ++transactions_;
+      }
+    }
+    batch.clear();
+    progressed_.notify_all();
+  }
+}
+
+}  // namespace rotorsweep::sched

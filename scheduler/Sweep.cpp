@@ -1,0 +1,402 @@
+/// \file Sweep.cpp
+#include "scheduler/Sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <unordered_map>
+
+#include "rotorsweep/BuildInfo.hpp"
+#include "scheduler/CanonicalJson.hpp"
+#include "scheduler/Interrupt.hpp"
+#include "scheduler/JobKey.hpp"
+#include "scheduler/Sha256.hpp"
+#include "scheduler/StoreSchema.hpp"
+#include "scheduler/StoreWriter.hpp"
+#include "scheduler/SystemFacts.hpp"
+
+namespace rotorsweep::sched {
+namespace {
+
+constexpr std::uint64_t kPlanChunk = 256;
+
+/// Interrupted while planning: nothing was written.
+struct PlanInterrupted {};
+
+std::string point_prefix(const Study& study, std::uint64_t index) {
+  return "point " + std::to_string(index) + " (" + study.describe(index) + ")";
+}
+
+/// What one call of the kind's run() gave.
+struct Outcome {
+  std::string status;
+  std::string error;
+  nlohmann::json result;
+  bool threw = false;
+};
+
+Outcome run_once(const JobKind& kind, const nlohmann::json& spec, int omp_threads) {
+  Outcome out;
+  try {
+    out.result = kind.run(spec, omp_threads);
+  } catch (const std::exception& e) {
+    out.threw = true;
+    out.status = "failed";
+    out.error = e.what();
+  } catch (...) {
+    out.threw = true;
+    out.status = "failed";
+    out.error = "unknown exception";
+  }
+  if (out.threw) {
+    out.result = {{"schema", "rotorsweep.result/1"}, {"status", "failed"}, {"error", out.error}};
+    return out;
+  }
+  if (!out.result.is_object()) {
+    out.status = "failed";
+    out.error = "the job returned no JSON object";
+    out.result = {{"schema", "rotorsweep.result/1"}, {"status", "failed"}, {"error", out.error}};
+    return out;
+  }
+  const std::string status = out.result.value("status", std::string("ok"));
+  if (status == "ok") {
+    out.status = "ok";
+  } else {
+    out.status = "failed";
+    const auto error = out.result.find("error");
+    out.error = error != out.result.end() && error->is_string()
+                    ? error->get<std::string>()
+                    : "the job reported status \"" + status + "\"";
+  }
+  return out;
+}
+
+}  // namespace
+
+int SweepReport::exit_code() const {
+  if (interrupted) return 130;
+  if (!store_error.empty()) return 2;
+  return failures.empty() ? 0 : 1;
+}
+
+Sweep::Sweep(const JobKindRegistry& kinds, SweepOptions options)
+    : kinds_(kinds), options_(std::move(options)) {}
+
+std::pair<int, int> Sweep::threads() const {
+  const int cores = options_.cores > 0 ? options_.cores : available_cores();
+  const int workers = options_.workers > 0 ? options_.workers : cores;
+  return {workers, std::max(1, cores / workers)};
+}
+
+nlohmann::json Sweep::engine_info(const JobKind& kind) const {
+  nlohmann::json info = kind.info.is_object() ? kind.info : nlohmann::json::object();
+  const auto fill = [&](const char* name, nlohmann::json value) {
+    if (!info.contains(name)) info[name] = std::move(value);
+  };
+  fill("version", build::kVersion);
+  fill("model_version", kind.model_version);
+  fill("git_commit", build::kGitCommit);
+  fill("git_dirty", build::kGitDirty);
+  fill("compiler", build::kCompiler);
+  fill("cxx_flags", build::kCxxFlags);
+  fill("build_type", build::kBuildType);
+  if (!info.contains("libraries") || !info["libraries"].is_object()) {
+    info["libraries"] = nlohmann::json::object();
+  }
+  if (!info["libraries"].contains("nlohmann_json"))
+    info["libraries"]["nlohmann_json"] = build::kNlohmannVersion;
+  info["libraries"]["sqlite"] = sqlite3_libversion();
+  return info;
+}
+
+SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
+  SweepPlan plan;
+  plan.product_size = study.product_size();
+  const int workers =
+      static_cast<int>(std::min<std::uint64_t>(static_cast<std::uint64_t>(threads().first),
+                                               (plan.product_size + kPlanChunk - 1) / kPlanChunk));
+
+  // 1. Every point: spec, kind, validate, normalize, key. Lowest invalid index wins.
+  std::atomic<std::uint64_t> next_chunk{0};
+  std::atomic<std::uint64_t> first_error{std::numeric_limits<std::uint64_t>::max()};
+  std::atomic<bool> interrupted{false};
+  std::mutex error_mutex;
+  std::string error_message;
+  std::vector<std::vector<PointKey>> found(static_cast<std::size_t>(std::max(workers, 1)));
+  const auto expand = [&](std::size_t slot) {
+    std::vector<PointKey>& out = found[slot];
+    while (true) {
+      const std::uint64_t start = kPlanChunk * next_chunk.fetch_add(1);
+      if (start >= plan.product_size || start > first_error.load()) return;
+      if (interrupt_requested()) {
+        interrupted = true;
+        return;
+      }
+      const std::uint64_t stop = std::min(plan.product_size, start + kPlanChunk);
+      for (std::uint64_t i = start; i < stop; ++i) {
+        if (study.excluded(i)) continue;
+        try {
+          const nlohmann::json spec = study.spec(i);
+          const JobKind& kind = kinds_.for_spec(spec);
+          kind.validate(spec);
+          out.push_back({i, job_key(kind.normalize(spec), kind.model_version)});
+        } catch (const std::exception& e) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (i < first_error.load()) {
+            first_error = i;
+            error_message = point_prefix(study, i) + ": " + e.what();
+          }
+          return;
+        }
+      }
+    }
+  };
+  if (workers <= 1) {
+    expand(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers; ++w) pool.emplace_back(expand, static_cast<std::size_t>(w));
+    for (auto& t : pool) t.join();
+  }
+  if (!error_message.empty()) throw std::runtime_error(error_message);
+  if (interrupted) throw PlanInterrupted{};
+  for (auto& part : found) {
+    plan.points.insert(plan.points.end(), std::make_move_iterator(part.begin()),
+                       std::make_move_iterator(part.end()));
+    part.clear();
+    part.shrink_to_fit();
+  }
+  std::sort(plan.points.begin(), plan.points.end(),
+            [](const PointKey& a, const PointKey& b) { return a.index < b.index; });
+  Sha256 points_hash;
+  for (const PointKey& p : plan.points) {
+    points_hash.update(std::to_string(p.index));
+    points_hash.update(" ");
+    points_hash.update(p.key);
+    points_hash.update("\n");
+  }
+  plan.points_hash = Sha256::to_hex(points_hash.finish());
+
+  // 2. Distinct keys, first point of each, and what the store has.
+  std::unordered_map<std::string, std::size_t> first_point;
+  std::vector<std::size_t> distinct;
+  for (std::size_t p = 0; p < plan.points.size(); ++p) {
+    if (first_point.emplace(plan.points[p].key, p).second) distinct.push_back(p);
+  }
+  plan.distinct_jobs = distinct.size();
+  std::unique_ptr<Store> store;
+  if (!db_path.empty() && std::filesystem::exists(db_path)) {
+    Database probe(db_path, Database::Mode::read_only);
+    Statement version = probe.prepare("PRAGMA user_version");
+    version.step();
+    if (version.column_int(0) > 0) store = std::make_unique<Store>(Store::open_read_only(db_path));
+  }
+  for (std::size_t p : distinct) {
+    const PointKey& point = plan.points[p];
+    std::optional<CachedJob> cached = store ? store->find_job(point.key) : std::nullopt;
+    bool run = false;
+    if (!cached) {
+      ++plan.new_jobs;
+      run = true;
+    } else if (cached->status == "ok") {
+      ++plan.cached_ok;
+      run = options_.force;
+    } else {
+      ++plan.cached_failed;
+      run = options_.force || options_.retry_failed;
+    }
+    if (cached) plan.stored.emplace(point.key, std::move(*cached));
+    if (run) plan.to_run.push_back(point);
+  }
+  return plan;
+}
+
+SweepReport Sweep::run(const Study& study, const std::string& db_path) {
+  const auto t0 = std::chrono::steady_clock::now();
+  InterruptGuard guard;
+  SweepReport report;
+  std::tie(report.workers, report.omp_threads) = threads();
+  try {
+    report.plan = plan(study, db_path);
+  } catch (const PlanInterrupted&) {
+    report.interrupted = true;
+    return report;
+  }
+  SweepPlan& plan = report.plan;
+  std::unordered_map<std::string, std::uint64_t> first_index;  // key -> first point index
+  for (const PointKey& p : plan.points) first_index.emplace(p.key, p.index);
+  std::unordered_map<std::string, bool> will_run;
+  for (const PointKey& p : plan.to_run) will_run[p.key] = true;
+  const auto add_cached_failures = [&] {
+    for (const auto& [key, job] : plan.stored) {
+      if (job.status == "ok" || will_run.count(key) != 0) continue;
+      const std::uint64_t index = first_index[key];
+      report.failures.push_back({index, study.describe(index), key, job.status, job.error, true});
+    }
+  };
+  if (options_.dry_run) {
+    add_cached_failures();
+    std::sort(report.failures.begin(), report.failures.end(),
+              [](const JobFailure& a, const JobFailure& b) { return a.point < b.point; });
+    report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return report;
+  }
+
+  StoreWriter writer(db_path, options_.force);
+  const std::string host = host_name();
+  RunRecord run_record{options_.command_line, study.name(),   study.hash(),      host,
+                       options_.user_tag,     report.workers, report.omp_threads};
+  writer.run_sync([&](Store& store) {
+    report.run_id = store.insert_run(run_record);
+    store.save_study(study, plan.points, plan.points_hash, report.run_id);
+  });
+
+  std::map<std::string, nlohmann::json> infos;
+  for (const std::string& name : kinds_.names()) infos[name] = engine_info(*kinds_.find(name));
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::uint64_t> done{0};
+  std::atomic<std::uint64_t> failed{0};
+  std::atomic<int> running_workers{0};
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<JobFailure> failures;
+
+  const auto execute = [&](const PointKey& point) {
+    JobRecord record;
+    record.key = point.key;
+    record.run_id = report.run_id;
+    record.host = host;
+    record.workers = report.workers;
+    record.omp_threads = report.omp_threads;
+    const nlohmann::json spec = study.spec(point.index);
+    const JobKind& kind = kinds_.for_spec(spec);
+    record.kind = kind.name;
+    record.model_version = kind.model_version;
+    record.engine_info = infos[kind.name];
+    const nlohmann::json normalized = kind.normalize(spec);
+    record.spec = canonical_json(normalized);
+    if (const auto a = normalized.find("analysis"); a != normalized.end() && a->is_string()) {
+      record.analysis = a->get<std::string>();
+    }
+    Outcome outcome;
+    for (int attempt = 0; attempt <= std::max(0, options_.retries); ++attempt) {
+      record.attempts = attempt + 1;
+      const auto wall0 = std::chrono::steady_clock::now();
+      const double cpu0 = thread_cpu_seconds();
+      record.started_at = now_iso8601_utc();
+      outcome = run_once(kind, normalized, report.omp_threads);
+      record.ended_at = now_iso8601_utc();
+      record.cpu_s = thread_cpu_seconds() - cpu0;
+      record.wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (!outcome.threw || interrupt_requested()) break;  // only exceptions are retried
+    }
+    if (job_key_of_canonical(record.spec, kind.model_version) != point.key) {
+      outcome.status = "failed";
+      outcome.error = "normalize() is not deterministic: the key changed between plan and run";
+    }
+    if (options_.timeout_s > 0 && record.wall_s > options_.timeout_s && outcome.status == "ok") {
+      outcome.status = "timeout";
+      outcome.error = "timeout: the job ran " + std::to_string(record.wall_s) + " s, limit " +
+                      std::to_string(options_.timeout_s) + " s";
+    }
+    // Timing is provenance: keep it out of the physics JSON.
+    if (auto summary = outcome.result.find("summary");
+        summary != outcome.result.end() && summary->is_object()) {
+      record.solver_summary = *summary;
+      if (auto wall = summary->find("wall_s"); wall != summary->end()) {
+        if (wall->is_number()) record.solver_wall_s = wall->get<double>();
+        summary->erase(wall);
+      }
+    }
+    record.status = outcome.status;
+    record.error = outcome.error;
+    record.result = outcome.result.dump();
+    return record;
+  };
+
+  const auto worker = [&] {
+    while (!interrupt_requested() && !writer.error()) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= plan.to_run.size()) break;
+      const PointKey& point = plan.to_run[i];
+      JobRecord record;
+      try {
+        record = execute(point);
+      } catch (const std::exception& e) {  // spec/normalize trouble after planning
+        record.key = point.key;
+        record.status = "failed";
+        record.error = e.what();
+      }
+      if (record.status != "ok") {
+        std::lock_guard<std::mutex> lock(mutex);
+        failures.push_back({point.index, study.describe(point.index), point.key, record.status,
+                            record.error, false});
+        ++failed;
+      }
+      if (!record.kind.empty()) writer.submit(std::move(record));
+      ++done;
+      changed.notify_all();
+    }
+    --running_workers;
+    changed.notify_all();
+  };
+
+  const int pool_size = static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(report.workers), plan.to_run.size()));
+  std::vector<std::thread> pool;
+  running_workers = pool_size;
+  for (int w = 0; w < pool_size; ++w) pool.emplace_back(worker);
+  if (pool_size > 0) {
+    Progress progress(options_.progress, options_.progress_out ? *options_.progress_out : std::cerr,
+                      plan.to_run.size(), options_.progress_is_terminal, options_.plain_interval);
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      while (running_workers.load() > 0) {
+        changed.wait_for(lock, std::chrono::milliseconds(100));
+        lock.unlock();
+        progress.update(done.load(), failed.load());
+        lock.lock();
+      }
+    }
+    progress.finish(done.load(), failed.load());
+  }
+  for (auto& t : pool) t.join();
+  writer.flush();
+
+  report.interrupted = interrupt_requested();
+  report.store_error = writer.error().value_or("");
+  report.computed_failed = failed.load();
+  report.computed_ok = done.load() - failed.load();
+  report.not_started = plan.to_run.size() - done.load();
+  report.failures = std::move(failures);
+  add_cached_failures();
+  std::sort(report.failures.begin(), report.failures.end(),
+            [](const JobFailure& a, const JobFailure& b) { return a.point < b.point; });
+  if (report.store_error.empty()) {
+    RunOutcome outcome;
+    outcome.status = report.interrupted ? "interrupted" : "completed";
+    outcome.exit_code = report.exit_code();
+    outcome.points = plan.points.size();
+    outcome.cached = plan.cached_ok - (options_.force ? plan.cached_ok : 0);
+    outcome.computed_ok = report.computed_ok;
+    outcome.computed_failed = report.computed_failed;
+    try {
+      writer.run_sync([&](Store& store) { store.finish_run(report.run_id, outcome); });
+    } catch (const std::exception& e) {
+      report.store_error = e.what();
+    }
+  }
+  writer.stop();
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
+}  // namespace rotorsweep::sched

@@ -1,0 +1,106 @@
+#pragma once
+/// \file Sweep.hpp
+/// Running a study: plan (expand, validate, key, look up the store), then run the jobs that
+/// are missing on a pool of worker threads while one writer thread stores their results.
+
+#include <cstdint>
+#include <iosfwd>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "scheduler/JobKindRegistry.hpp"
+#include "scheduler/Progress.hpp"
+#include "scheduler/Store.hpp"
+#include "scheduler/Study.hpp"
+
+namespace rotorsweep::sched {
+
+/// How to run a sweep.
+struct SweepOptions {
+  int workers = 0;            ///< worker threads (-j); 0 = the available cores
+  int cores = 0;              ///< cores to share among workers; 0 = detect
+  bool force = false;         ///< recompute ok results too
+  bool retry_failed = false;  ///< re-run failed and timed-out jobs
+  bool dry_run = false;       ///< plan only, write nothing
+  double timeout_s = 0;       ///< per-job limit, judged when the job returns; 0 = none
+  int retries = 0;            ///< extra attempts after a job THREW (not after "failed")
+  ProgressMode progress = ProgressMode::automatic;
+  std::ostream* progress_out = nullptr;  ///< where progress goes (nullptr: std::cerr)
+  bool progress_is_terminal = false;     ///< for ProgressMode::automatic
+  std::chrono::milliseconds plain_interval = std::chrono::seconds(10);
+  std::string command_line;  ///< recorded in runs
+  std::string user_tag;      ///< recorded in runs
+};
+
+/// What a sweep will do, before anything is written.
+struct SweepPlan {
+  std::uint64_t product_size = 0;           ///< points of the full product
+  std::vector<PointKey> points;             ///< the points after excludes, in index order
+  std::string points_hash;                  ///< SHA-256 over "index key\n" of all points
+  std::uint64_t distinct_jobs = 0;          ///< distinct keys among the points
+  std::uint64_t cached_ok = 0;              ///< distinct jobs stored ok (reused unless forced)
+  std::uint64_t cached_failed = 0;          ///< distinct jobs stored failed or timed out
+  std::uint64_t new_jobs = 0;               ///< distinct jobs not in the store
+  std::vector<PointKey> to_run;             ///< distinct jobs to run (first point of each key)
+  std::map<std::string, CachedJob> stored;  ///< store state of the keys not new
+};
+
+/// A job that is not ok at the end of a sweep.
+struct JobFailure {
+  std::uint64_t point = 0;
+  std::string point_description;  ///< "label=value, ..."
+  std::string key;
+  std::string status;  ///< "failed" or "timeout"
+  std::string error;
+  bool from_cache = false;  ///< stored by an earlier run and not re-run
+};
+
+/// What a sweep did.
+struct SweepReport {
+  SweepPlan plan;
+  std::int64_t run_id = 0;
+  int workers = 1;
+  int omp_threads = 1;
+  std::uint64_t computed_ok = 0;
+  std::uint64_t computed_failed = 0;  ///< failed or timed out in this run
+  std::uint64_t not_started = 0;      ///< left undone by an interrupt
+  bool interrupted = false;
+  std::string store_error;           ///< first write error, "" if none
+  std::vector<JobFailure> failures;  ///< every job not ok (this run's and cached ones)
+  double wall_s = 0;
+
+  /// 0 all ok, 1 some job not ok, 2 store error, 130 interrupted.
+  int exit_code() const;
+};
+
+/// Plans and runs studies with the registered job kinds.
+class Sweep {
+ public:
+  Sweep(const JobKindRegistry& kinds, SweepOptions options);
+
+  /// Expands the study, validates and normalizes every point (in parallel), computes keys and
+  /// looks them up in `db_path` (if the file exists; read-only). Throws std::runtime_error
+  /// "point N (label=value, ...): <pointer>: <message>" for the lowest invalid point; nothing
+  /// is written.
+  SweepPlan plan(const Study& study, const std::string& db_path) const;
+
+  /// Plans, then (unless dry_run) records the run and the study, runs the missing jobs and
+  /// stores each result with its provenance as it finishes. Honours SIGINT/SIGTERM (see
+  /// Interrupt.hpp). Throws like plan() for invalid input, std::runtime_error if the store
+  /// cannot be opened.
+  SweepReport run(const Study& study, const std::string& db_path);
+
+  /// Workers and OpenMP threads per job that a sweep uses: threads = max(1, cores / workers).
+  std::pair<int, int> threads() const;
+
+  /// The kind's info completed with this build's facts (for provenance).
+  nlohmann::json engine_info(const JobKind& kind) const;
+
+ private:
+  const JobKindRegistry& kinds_;
+  SweepOptions options_;
+};
+
+}  // namespace rotorsweep::sched
