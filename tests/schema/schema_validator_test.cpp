@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "engine/core/SpecError.hpp"
+#include "engine/jobs/JobDefaults.hpp"
 #include "engine/jobs/SchemaValidator.hpp"
 
 namespace {
@@ -487,6 +489,59 @@ TEST(Schemas, JobDefaultsAreValidValues) {
   EXPECT_DOUBLE_EQ(job["rotor"]["airfoil"]["lift_slope"].get<double>(), 6.283185307179586);
   EXPECT_DOUBLE_EQ(job["trim"]["tolerance"].get<double>(), 1e-8);
   EXPECT_EQ(job["numerics"]["output_points"], 72);
+}
+
+/// The "default" of every property of the job schema, by JSON pointer (following $ref; an
+/// object property with its own properties is walked into, not taken as a leaf).
+void schema_defaults(const json& root, const json& node, const std::string& where,
+                     std::map<std::string, json>& out) {
+  const json* n = &node;
+  if (n->contains("$ref")) {
+    n = &root.at(json::json_pointer(n->at("$ref").get<std::string>().substr(1)));
+  }
+  if (n->contains("properties")) {
+    for (const auto& [name, sub] : n->at("properties").items()) {
+      schema_defaults(root, sub, where + "/" + name, out);
+    }
+  } else if (n->contains("default")) {
+    out[where] = n->at("default");
+  }
+}
+
+/// Every leaf (non-object value) of a JSON object, by JSON pointer.
+void leaves(const json& node, const std::string& where, std::map<std::string, json>& out) {
+  if (node.is_object()) {
+    for (const auto& [name, sub] : node.items()) {
+      leaves(sub, where + "/" + name, out);
+    }
+  } else {
+    out[where] = node;
+  }
+}
+
+TEST(Schemas, DefaultsAgreeWithTheEngine) {
+  // The schema documents the defaults; engine/jobs/JobDefaults.cpp applies them. They must be
+  // the same set with the same values.
+  const json schema = json::parse(rotorsweep::jobs::schema_text(SchemaKind::kJob));
+  std::map<std::string, json> documented;
+  schema_defaults(schema, schema, "", documented);
+  std::map<std::string, json> applied;
+  leaves(rotorsweep::jobs::job_defaults(), "", applied);
+  for (const auto& [pointer, value] : applied) {
+    const auto it = documented.find(pointer);
+    if (it == documented.end()) {
+      ADD_FAILURE() << "engine default " << pointer << " = " << value.dump()
+                    << " is not documented in job.schema.json";
+    } else {
+      EXPECT_EQ(it->second, value)
+          << pointer << ": schema says " << it->second.dump() << ", engine uses " << value.dump();
+    }
+  }
+  for (const auto& [pointer, value] : documented) {
+    EXPECT_TRUE(applied.count(pointer))
+        << "job.schema.json documents default " << pointer << " = " << value.dump()
+        << " but engine/jobs/JobDefaults.cpp does not apply it";
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
