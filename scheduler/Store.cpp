@@ -223,7 +223,12 @@ bool Store::record_job(const JobRecord& r, bool force) {
   } else {
     job.bind(8, r.error);
   }
-  job.bind(9, r.attempts).bind(10, r.run_id).bind(11, now).bind(12, force ? 1 : 0);
+  job.bind(9, r.attempts).bind(11, now).bind(12, force ? 1 : 0);
+  if (r.run_id > 0) {
+    job.bind(10, r.run_id);
+  } else {
+    job.bind_null(10);
+  }
   job.run();
   if (db_->changes() == 0) return false;  // already ok (another run finished it first)
 
@@ -240,7 +245,12 @@ bool Store::record_job(const JobRecord& r, bool force) {
       "wall_s, cpu_s, solver_wall_s, solver_summary, engine_info) "
       "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
   const nlohmann::json& info = r.engine_info;
-  prov.bind(1, r.key).bind(2, r.run_id).bind(3, info_text(info, "version"));
+  prov.bind(1, r.key).bind(3, info_text(info, "version"));
+  if (r.run_id > 0) {
+    prov.bind(2, r.run_id);
+  } else {
+    prov.bind_null(2);
+  }
   prov.bind(4, r.model_version).bind(5, info_text(info, "git_commit"));
   const auto dirty = info.find("git_dirty");
   if (dirty != info.end() && dirty->is_boolean()) {
