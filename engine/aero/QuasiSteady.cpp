@@ -5,15 +5,6 @@
 
 namespace rotorsweep::aero {
 
-namespace {
-Eigen::Matrix3d rot_x(double t) {
-  const double c = std::cos(t), s = std::sin(t);
-  Eigen::Matrix3d m;
-  m << 1, 0, 0, 0, c, -s, 0, s, c;
-  return m;
-}
-}  // namespace
-
 QuasiSteady::QuasiSteady(const AirfoilParams& airfoil, const AeroOptions& options,
                          double lock_number, double chord)
     : airfoil_(airfoil),
@@ -34,7 +25,7 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
   Eigen::Matrix3d frame;
   double fy = 0.0, fz = 0.0, moment = 0.0, ut = 0.0, up = 0.0, alpha = 0.0;
   if (!options_.small_angle) {
-    frame = k.frame * rot_x(k.pitch);
+    frame = k.section;
     const Eigen::Vector3d ws = frame.transpose() * w;
     ut = -ws.y();
     up = -ws.z();

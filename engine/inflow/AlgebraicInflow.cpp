@@ -6,7 +6,7 @@
 namespace rotorsweep::inflow {
 
 AlgebraicInflow::AlgebraicInflow(const InflowParams& params, double mu, double shaft_angle)
-    : params_(params), mu_(mu), shaft_angle_(shaft_angle) {}
+    : params_(params), mu_(mu), shaft_angle_(shaft_angle), lambda_climb_(mu * std::tan(shaft_angle)) {}
 
 void AlgebraicInflow::gradients(double lambda_i, double& kx, double& ky) const {
   kx = ky = 0.0;
@@ -28,9 +28,10 @@ void AlgebraicInflow::gradients(double lambda_i, double& kx, double& ky) const {
 
 double AlgebraicInflow::lambda(double r, double psi, double lambda_i) const {
   if (params_.kind == InflowKind::kConstant) return params_.lambda;
+  if (params_.kind == InflowKind::kUniform) return lambda_climb_ + lambda_i;
   double kx = 0.0, ky = 0.0;
   gradients(lambda_i, kx, ky);
-  return mu_ * std::tan(shaft_angle_) +
+  return lambda_climb_ +
          lambda_i * (1.0 + kx * r * std::cos(psi) + ky * r * std::sin(psi));
 }
 

@@ -34,6 +34,7 @@ class AlgebraicInflow {
   InflowParams params_;
   double mu_;
   double shaft_angle_;
+  double lambda_climb_;  ///< mu tan(alpha_s)
 };
 
 }  // namespace rotorsweep::inflow

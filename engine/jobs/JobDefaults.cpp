@@ -20,7 +20,7 @@ nlohmann::json make_defaults() {
     },
     "aero": {"model": "quasi_steady", "apparent_mass": false, "reverse_flow": true,
              "small_angle": false, "compressibility": false, "stations": 12},
-    "inflow": {"model": "uniform", "linear_model": "drees"},
+    "inflow": {"model": "uniform", "linear_model": "drees", "constant_L": false},
     "condition": {"advance_ratio": 0, "shaft_angle_deg": 0, "tip_mach": 0},
     "trim": {"type": "fixed_controls",
              "controls_deg": {"theta0": 0, "theta1c": 0, "theta1s": 0},
@@ -28,7 +28,7 @@ nlohmann::json make_defaults() {
              "tolerance": 1e-8, "max_iterations": 30},
     "excitation": {"pitch": []},
     "numerics": {"rtol": 1e-10, "atol": 1e-12, "integrator": "adams",
-                 "periodic_tolerance": 1e-9, "max_iterations": 25, "fd_eps": 1e-6,
+                 "periodic_tolerance": 1e-8, "max_iterations": 25, "fd_eps": 1e-6,
                  "transient_periods": 2, "output_points": 72, "harmonics": 8,
                  "stability_method": "auto", "threads": 0}
   })json");

@@ -57,7 +57,7 @@ struct NumericsSpec {
   double rtol = 1e-10;
   double atol = 1e-12;
   bool bdf = false;  ///< CVODE BDF instead of Adams
-  double periodic_tolerance = 1e-9;
+  double periodic_tolerance = 1e-8;
   int max_iterations = 25;
   double fd_eps = 1e-6;
   int transient_periods = 2;

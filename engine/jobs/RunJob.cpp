@@ -47,6 +47,7 @@ IntegratorOptions integrator_options(const NumericsSpec& n) {
   o.rtol = n.rtol;
   o.atol = n.atol;
   o.method = n.bdf ? "bdf" : "adams";
+
   return o;
 }
 

@@ -85,13 +85,13 @@ Eigen::Vector3d RotorModel::air_velocity(double r, double psi_m) const {
 void RotorModel::blade_equations(double psi_m, const DofVec& q, const DofVec& qd, DofMat& M,
                                  DofVec& f, std::vector<aero::SectionLoads>* loads,
                                  std::vector<structure::PointKinematics>* kin) const {
-  const auto ang = blade_.angles(q, qd, pitch_input(psi_m));
-  blade_.structural(ang, q, qd, M, f);
+  const auto pose = blade_.pose(blade_.angles(q, qd, pitch_input(psi_m)));
+  blade_.structural(pose, q, qd, M, f);
   if (!config_.aerodynamics) return;
   structure::PointKinematics pk;
   for (std::size_t k = 0; k < stations_.size(); ++k) {
     const Station& st = stations_[k];
-    blade_.point(st.r, 0.0, ang, pk);
+    blade_.point(st.r, 0.0, pose, pk);
     const aero::SectionLoads L = section_.loads(pk, air_velocity(st.r, psi_m), st.lifting);
     f.noalias() += st.weight * (pk.J.transpose() * L.force);
     f.noalias() += (st.weight * L.moment) * pk.pitch_rate_dq.transpose();
@@ -139,7 +139,7 @@ BladeLoads RotorModel::blade_loads(double psi, const Eigen::VectorXd& x, int m) 
   const DofVec qdd = M.llt().solve(f);
   const auto ang = blade_.angles(q, qd, pitch_input(psi_m));
   Eigen::Vector3d fi, mi;
-  blade_.inertial_resultant(ang, qdd, fi, mi);
+  blade_.inertial_resultant(blade_.pose(ang), qdd, fi, mi);
   if (config_.aerodynamics) {
     for (std::size_t k = 0; k < stations_.size(); ++k) {
       const auto& L = loads[k];
@@ -152,8 +152,7 @@ BladeLoads RotorModel::blade_loads(double psi, const Eigen::VectorXd& x, int m) 
         force -= L.am_mass * (an + L.am_offset * dq) * L.normal;
         moment -= L.am_mass * (L.am_offset * an + L.am_inertia * dq);
       }
-      const Eigen::Vector3d span_axis =
-          config_.blade.small_angle ? pk.frame.col(0) : Eigen::Vector3d(pk.frame.col(0));
+      const Eigen::Vector3d span_axis = pk.frame.col(0);
       out.aero_force += stations_[k].weight * force;
       out.aero_moment += stations_[k].weight * (pk.p.cross(force) + moment * span_axis);
     }

@@ -37,13 +37,25 @@ struct BladeAngles {
   Vec3 accel_bias = Vec3::Zero();
 };
 
+/// Rotations of the blade at one instant, computed once per right-hand side and shared by
+/// every point: B = Ry(-beta), Z = Rz(-zeta), and the root pitch's cosine and sine.
+struct BladePose {
+  BladeAngles angles;
+  Mat3 B = Mat3::Identity();
+  Mat3 Z = Mat3::Identity();
+  Mat3 BZ = Mat3::Identity();  ///< flap-lag frame
+  double cos_pitch = 1.0, sin_pitch = 0.0;
+  double cos_lag = 1.0, sin_lag = 0.0;
+};
+
 /// Motion of one point fixed in a blade section.
 struct PointKinematics {
   Vec3 p = Vec3::Zero();           ///< position, rotating hub frame, over R
   Vec3 v = Vec3::Zero();           ///< velocity relative to the rotating frame
   Vec3 accel_bias = Vec3::Zero();  ///< relative acceleration at q'' = 0
   Jac3 J;                          ///< dp/dq (= dv/dq')
-  Mat3 frame = Mat3::Identity();   ///< columns: span x_s, chord (toward LE) y_s, normal z_s
+  Mat3 frame = Mat3::Identity();   ///< flap-lag frame (before pitch), columns x, y, z
+  Mat3 section = Mat3::Identity(); ///< section frame: span x_s, chord (to LE) y_s, normal z_s
   double pitch = 0.0;              ///< local pitch (root pitch + twist r), rad
   double pitch_rate = 0.0;         ///< q_theta: nose-up rotation rate about the span axis
   DofRow pitch_rate_dq;            ///< d q_theta / d q'

@@ -32,7 +32,11 @@ Mat3 rot_z(double t) {
 /// z x (z x v): the centripetal operator of a unit spin about z.
 Vec3 centripetal(const Vec3& v) { return Vec3(-v.x(), -v.y(), 0.0); }
 
-constexpr int kSpanMassPoints = 6;  // exact for the rigid blade up to the twist's curvature
+// Without twist every inertial term is a polynomial of degree <= 2 in the span coordinate,
+// so 2 Gauss points are exact; with twist the chordwise points turn along the span and 6
+// points integrate the (smooth) trigonometric dependence to roundoff for |twist| < 30 deg.
+constexpr int kSpanMassPointsUntwisted = 2;
+constexpr int kSpanMassPointsTwisted = 6;
 
 }  // namespace
 
@@ -64,23 +68,26 @@ RigidBlade::RigidBlade(const RigidBladeParams& params) : params_(params) {
   const double xi = p.cg_offset * p.chord;
   const double km = p.radius_of_gyration * p.chord;
   const double d = std::sqrt(std::max(0.0, km * km - xi * xi));
-  const GaussRule rule = gauss_legendre(kSpanMassPoints, 0.0, span);
-  for (int i = 0; i < kSpanMassPoints; ++i) {
+  const int n_span = p.twist == 0.0 ? kSpanMassPointsUntwisted : kSpanMassPointsTwisted;
+  const GaussRule rule = gauss_legendre(n_span, 0.0, span);
+  for (int i = 0; i < n_span; ++i) {
     const double s = rule.nodes[i];
     const double m = 0.5 * m_per_length * rule.weights[i];
     const double twist = p.twist * (e + s);
-    mass_points_.push_back({s, xi + d, m, twist});
-    mass_points_.push_back({s, xi - d, m, twist});
+    const double ct = std::cos(twist), st = std::sin(twist);
+    mass_points_.push_back({s, xi + d, m, ct, st});
+    mass_points_.push_back({s, xi - d, m, ct, st});
     mass_ += 2.0 * m;
   }
 
   // Linearized inertial operator about a = 0 (angle space), and the uncoupled inertias and
   // centrifugal stiffnesses that size the springs.
-  BladeAngles zero;
+  zero_pose_ = pose(BladeAngles{});
+  const BladePose& zero = zero_pose_;
   for (const auto& mp : mass_points_) {
     Vec3 pos, hess;
     Mat3 Pa, frame;
-    exact_point(mp.s, mp.y, mp.twist, zero, pos, Pa, hess, frame);
+    exact_point(zero, mp.s, mp.y, mp.cos_twist, mp.sin_twist, pos, Pa, hess, frame);
     M0_ += mp.m * Pa.transpose() * Pa;
     for (int k = 0; k < 3; ++k) {
       for (int l = 0; l < 3; ++l) {
@@ -98,12 +105,12 @@ RigidBlade::RigidBlade(const RigidBladeParams& params) : params_(params) {
         Vec3 hkl_p, hk, hl;
         Mat3 P1, F1;
         Vec3 x1;
-        exact_point(mp.s, mp.y, mp.twist, unit, x1, P1, hkl_p, F1);
+        exact_point(pose(unit), mp.s, mp.y, mp.cos_twist, mp.sin_twist, x1, P1, hkl_p, F1);
         BladeAngles uk, ul;
         uk.rate(k) = 1.0;
         ul.rate(l) = 1.0;
-        exact_point(mp.s, mp.y, mp.twist, uk, x1, P1, hk, F1);
-        exact_point(mp.s, mp.y, mp.twist, ul, x1, P1, hl, F1);
+        exact_point(pose(uk), mp.s, mp.y, mp.cos_twist, mp.sin_twist, x1, P1, hk, F1);
+        exact_point(pose(ul), mp.s, mp.y, mp.cos_twist, mp.sin_twist, x1, P1, hl, F1);
         // Polarization: H(ek+el) = Hkk + 2Hkl + Hll -> Hkl = (H(ek+el) - Hkk - Hll) / 2.
         const Vec3 Hkl = 0.5 * (hkl_p - hk - hl);
         K0_(k, l) += mp.m * Hkl.dot(centripetal(pos));
@@ -149,24 +156,41 @@ BladeAngles RigidBlade::angles(const DofVec& q, const DofVec& qd, const PitchInp
   return ang;
 }
 
-void RigidBlade::exact_point(double s, double y, double twist, const BladeAngles& ang, Vec3& p,
-                             Mat3& Pa, Vec3& hess_rate, Mat3& frame_fl) const {
-  const Mat3 B = rot_y(-ang.a(0));
-  const Mat3 Z = rot_z(-ang.a(1));
-  const Mat3 X = rot_x(ang.a(2) + twist);
-  const Vec3 rho(s, y, 0.0);
-  const Vec3 u0 = X * rho;
-  const Vec3 u1 = kX.cross(u0);  // X Sx rho = Sx X rho
-  const Vec3 u2 = kX.cross(u1);
-  frame_fl = B * Z;
-  p = params_.hinge_offset * kX + frame_fl * u0;
+BladePose RigidBlade::pose(const BladeAngles& ang) const {
+  BladePose p;
+  p.angles = ang;
+  p.B = rot_y(-ang.a(0));
+  p.Z = rot_z(-ang.a(1));
+  p.BZ = p.B * p.Z;
+  p.cos_pitch = std::cos(ang.a(2));
+  p.sin_pitch = std::sin(ang.a(2));
+  p.cos_lag = std::cos(ang.a(1));
+  p.sin_lag = std::sin(ang.a(1));
+  return p;
+}
+
+void RigidBlade::exact_point(const BladePose& pose, double s, double y, double cos_twist,
+                             double sin_twist, Vec3& p, Mat3& Pa, Vec3& hess_rate,
+                             Mat3& section) const {
+  const Mat3& B = pose.B;
+  const Mat3& Z = pose.Z;
+  // X = Rx(theta + twist) from the angle-addition formulas (no trigonometry per point).
+  const double c = pose.cos_pitch * cos_twist - pose.sin_pitch * sin_twist;
+  const double sn = pose.sin_pitch * cos_twist + pose.cos_pitch * sin_twist;
+  const Vec3 u0(s, c * y, sn * y);    // X rho, rho = (s, y, 0)
+  const Vec3 u1(0.0, -sn * y, c * y);  // X Sx rho
+  const Vec3 u2(0.0, -c * y, -sn * y); // X Sx^2 rho
+  Mat3 X;
+  X << 1, 0, 0, 0, c, -sn, 0, sn, c;
+  section.noalias() = pose.BZ * X;
+  p = params_.hinge_offset * kX + pose.BZ * u0;
   const Vec3 zu0 = Z * u0;
   const Vec3 zsz_u0 = Z * kZ.cross(u0);
   const Vec3 zu1 = Z * u1;
   Pa.col(0) = -(B * kY.cross(zu0));
   Pa.col(1) = -(B * zsz_u0);
   Pa.col(2) = B * zu1;
-  const Vec3& w = ang.rate;
+  const Vec3& w = pose.angles.rate;
   const Vec3 h_bb = B * kY.cross(kY.cross(zu0));
   const Vec3 h_zz = B * (Z * kZ.cross(kZ.cross(u0)));
   const Vec3 h_tt = B * (Z * u2);
@@ -177,28 +201,32 @@ void RigidBlade::exact_point(double s, double y, double twist, const BladeAngles
               2.0 * (h_bz * w(0) * w(1) + h_bt * w(0) * w(2) + h_zt * w(1) * w(2));
 }
 
-void RigidBlade::point(double r, double y, const BladeAngles& ang, PointKinematics& out) const {
+void RigidBlade::point(double r, double y, const BladePose& pose, PointKinematics& out) const {
+  const BladeAngles& ang = pose.angles;
   const double s = r - params_.hinge_offset;
   const double twist = params_.twist * r;
+  const double ct = twist == 0.0 ? 1.0 : std::cos(twist);
+  const double st = twist == 0.0 ? 0.0 : std::sin(twist);
   out.pitch = ang.a(2) + twist;
   if (!params_.small_angle) {
     Mat3 Pa;
     Vec3 hess;
-    exact_point(s, y, twist, ang, out.p, Pa, hess, out.frame);
-    out.v = Pa * ang.rate;
-    out.accel_bias = Pa * ang.accel_bias + hess;
-    out.J = Pa * A_;
-    const double sz = std::sin(ang.a(1)), cz = std::cos(ang.a(1));
-    out.pitch_rate = ang.rate(2) + ang.rate(0) * sz;
-    out.pitch_rate_dq = A_.row(2) + sz * A_.row(0);
-    out.pitch_accel_bias = ang.accel_bias(2) + ang.rate(0) * ang.rate(1) * cz;
+    exact_point(pose, s, y, ct, st, out.p, Pa, hess, out.section);
+    out.frame = pose.BZ;
+    out.v.noalias() = Pa * ang.rate;
+    out.accel_bias.noalias() = Pa * ang.accel_bias;
+    out.accel_bias += hess;
+    out.J.noalias() = Pa * A_;
+    out.pitch_rate = ang.rate(2) + ang.rate(0) * pose.sin_lag;
+    out.pitch_rate_dq = A_.row(2) + pose.sin_lag * A_.row(0);
+    out.pitch_accel_bias = ang.accel_bias(2) + ang.rate(0) * ang.rate(1) * pose.cos_lag;
     return;
   }
-  // First order in the blade angles about the undeflected, untwisted-by-control blade.
-  BladeAngles zero;
+  // First order in the blade angles about the undeflected blade (zero control pitch).
+  const BladePose& zero = zero_pose_;
   Vec3 p0, hess;
-  Mat3 P0, frame0;
-  exact_point(s, y, twist, zero, p0, P0, hess, frame0);
+  Mat3 P0, section0;
+  exact_point(zero, s, y, ct, st, p0, P0, hess, section0);
   out.p = p0 + P0 * ang.a;
   out.v = P0 * ang.rate;
   out.accel_bias = P0 * ang.accel_bias;
@@ -209,6 +237,7 @@ void RigidBlade::point(double r, double y, const BladeAngles& ang, PointKinemati
     dframe.col(c) = -ang.a(0) * kY.cross(e) - ang.a(1) * kZ.cross(e);
   }
   out.frame = Mat3::Identity() + dframe;
+  out.section = out.frame;
   out.pitch_rate = ang.rate(2);
   out.pitch_rate_dq = A_.row(2);
   out.pitch_accel_bias = ang.accel_bias(2);
@@ -228,8 +257,9 @@ Vec3 RigidBlade::spring_force(const Vec3& a) const {
   return f;
 }
 
-void RigidBlade::structural(const BladeAngles& ang, const DofVec& q, const DofVec& qd, DofMat& M,
+void RigidBlade::structural(const BladePose& pose, const DofVec& q, const DofVec& qd, DofMat& M,
                             DofVec& f) const {
+  const BladeAngles& ang = pose.angles;
   M.setZero(ndof_, ndof_);
   f.setZero(ndof_);
   if (params_.small_angle) {
@@ -241,7 +271,7 @@ void RigidBlade::structural(const BladeAngles& ang, const DofVec& q, const DofVe
     Mat3 Pa, frame;
     Jac3 J(3, ndof_);
     for (const auto& mp : mass_points_) {
-      exact_point(mp.s, mp.y, mp.twist, ang, p, Pa, hess, frame);
+      exact_point(pose, mp.s, mp.y, mp.cos_twist, mp.sin_twist, p, Pa, hess, frame);
       J.noalias() = Pa * A_;
       const Vec3 v = Pa * ang.rate;
       const Vec3 ab = Pa * ang.accel_bias + hess + 2.0 * kZ.cross(v) + centripetal(p);
@@ -258,22 +288,23 @@ void RigidBlade::structural(const BladeAngles& ang, const DofVec& q, const DofVe
   }
 }
 
-void RigidBlade::inertial_resultant(const BladeAngles& ang, const DofVec& qdd, Vec3& force,
+void RigidBlade::inertial_resultant(const BladePose& pose, const DofVec& qdd, Vec3& force,
                                     Vec3& moment) const {
+  const BladeAngles& ang = pose.angles;
   force.setZero();
   moment.setZero();
   const Vec3 add = A_ * qdd + ang.accel_bias;
-  BladeAngles zero;
+  const BladePose& zero = zero_pose_;
   for (const auto& mp : mass_points_) {
     Vec3 p, hess;
     Mat3 Pa, frame;
     Vec3 acc;
     if (params_.small_angle) {
-      exact_point(mp.s, mp.y, mp.twist, zero, p, Pa, hess, frame);
+      exact_point(zero, mp.s, mp.y, mp.cos_twist, mp.sin_twist, p, Pa, hess, frame);
       p += Pa * ang.a;
       acc = Pa * add + 2.0 * kZ.cross(Vec3(Pa * ang.rate)) + centripetal(p);
     } else {
-      exact_point(mp.s, mp.y, mp.twist, ang, p, Pa, hess, frame);
+      exact_point(pose, mp.s, mp.y, mp.cos_twist, mp.sin_twist, p, Pa, hess, frame);
       acc = Pa * add + hess + 2.0 * kZ.cross(Vec3(Pa * ang.rate)) + centripetal(p);
     }
     force += mp.m * acc;

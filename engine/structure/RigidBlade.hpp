@@ -48,22 +48,24 @@ class RigidBlade {
 
   /// Angles, rates and acceleration bias from the coordinates and the pitch input.
   BladeAngles angles(const DofVec& q, const DofVec& qd, const PitchInput& pitch) const;
+  /// The rotations of `ang`, to be shared by every point evaluation of one instant.
+  BladePose pose(const BladeAngles& ang) const;
   /// da/dq (3 x ndof), constant.
   const Jac3& angle_map() const { return A_; }
 
   /// Kinematics of the point at radius r (>= e) and chordwise offset y (over R, positive
   /// toward the leading edge) from the feathering axis. `frame` is the flap-lag frame
   /// (before pitch); the section frame is frame * Rx(pitch).
-  void point(double r, double y, const BladeAngles& ang, PointKinematics& out) const;
+  void point(double r, double y, const BladePose& pose, PointKinematics& out) const;
 
   /// Mass matrix and the generalized force of springs, dampers and inertial terms not
   /// proportional to q'': M q'' = f + Q_ext.
-  void structural(const BladeAngles& ang, const DofVec& q, const DofVec& qd, DofMat& M,
+  void structural(const BladePose& pose, const DofVec& q, const DofVec& qd, DofMat& M,
                   DofVec& f) const;
 
   /// Sum over the blade of m * (inertial acceleration) and of p x m * acceleration, about
   /// the hub center, rotating frame, for given q'' (force summation of root loads).
-  void inertial_resultant(const BladeAngles& ang, const DofVec& qdd, Vec3& force,
+  void inertial_resultant(const BladePose& pose, const DofVec& qdd, Vec3& force,
                           Vec3& moment) const;
 
   /// Spring constants (per unit angle, over I_beta Omega^2): flap, lag, torsion.
@@ -76,11 +78,13 @@ class RigidBlade {
 
  private:
   struct MassPoint {
-    double s, y, m, twist;  ///< span from hinge, chord offset, mass, local twist angle
+    double s, y, m;             ///< span from hinge, chord offset, mass
+    double cos_twist, sin_twist;  ///< of the local twist angle
   };
-  /// Position, dp/da (columns) and second-derivative contraction for one point.
-  void exact_point(double s, double y, double twist, const BladeAngles& ang, Vec3& p,
-                   Mat3& Pa, Vec3& hess_rate, Mat3& frame_fl) const;
+  /// Position, dp/da (columns), second-derivative contraction with the angle rates, and the
+  /// section frame of the point at span s (from the hinge), chord offset y.
+  void exact_point(const BladePose& pose, double s, double y, double cos_twist,
+                   double sin_twist, Vec3& p, Mat3& Pa, Vec3& hess_rate, Mat3& section) const;
   Vec3 spring_force(const Vec3& a) const;  ///< -dV/da in angle space
 
   RigidBladeParams params_;
@@ -95,6 +99,7 @@ class RigidBlade {
   double mass_ = 0.0;
   // Linearized inertial operator about a = 0 in angle space (small_angle).
   Mat3 M0_ = Mat3::Zero(), C0_ = Mat3::Zero(), K0_ = Mat3::Zero();
+  BladePose zero_pose_;  ///< pose of the undeflected blade at zero pitch
 };
 
 }  // namespace rotorsweep::structure

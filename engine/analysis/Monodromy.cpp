@@ -1,0 +1,78 @@
+#include "engine/analysis/Monodromy.hpp"
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/analysis/VariationalSystem.hpp"
+#include "engine/core/SpecError.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace rotorsweep {
+
+Monodromy compute_monodromy(const OdeSystem& sys, const Eigen::VectorXd& x0, double period,
+                            const IntegratorOptions& integ, double fd_eps, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = sys.size();
+  if (x0.size() != n) throw std::invalid_argument("compute_monodromy: x0 has the wrong size");
+  if (!(period > 0.0)) throw std::invalid_argument("compute_monodromy: period must be > 0");
+  int nt = threads < 1 ? 1 : threads;
+  if (nt > n) nt = n;
+
+  // Per-thread objects are built serially: clone() is then never called concurrently.
+  std::vector<std::unique_ptr<VariationalSystem>> systems;
+  std::vector<std::unique_ptr<CvodeIntegrator>> integrators;
+  for (int t = 0; t < nt; ++t) {
+    systems.push_back(std::make_unique<VariationalSystem>(sys, fd_eps));
+    integrators.push_back(std::make_unique<CvodeIntegrator>(*systems.back(), integ));
+  }
+
+  Monodromy out;
+  out.matrix.setZero(n, n);
+  std::vector<std::string> errors(n);
+
+  auto column = [&](int t, int i) {
+    try {
+      VariationalSystem& vs = *systems[t];
+      vs.set_seed_column(i);
+      const Eigen::VectorXd z = integrators[t]->integrate(0.0, vs.seed(x0, i), period);
+      out.matrix.col(i) = z.tail(n);  // distinct columns: no race
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
+      if (errors[i].empty()) errors[i] = "unknown error";
+    } catch (...) {
+      errors[i] = "unknown error";
+    }
+  };
+
+  if (nt == 1) {
+    for (int i = 0; i < n; ++i) column(0, i);
+  } else {
+#pragma omp parallel for num_threads(nt) schedule(static)
+    for (int i = 0; i < n; ++i) {
+#ifdef _OPENMP
+      const int t = omp_get_thread_num();
+#else
+      const int t = 0;
+#endif
+      column(t, i);
+    }
+  }
+
+  for (int i = 0; i < n; ++i)
+    if (!errors[i].empty())
+      throw PhysicsError("monodromy column " + std::to_string(i) + ": " + errors[i]);
+
+  for (const auto& s : systems) out.summary.rhs_evaluations += s->base_evaluations();
+  out.summary.termination = "ok";
+  out.summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace rotorsweep

@@ -1,0 +1,54 @@
+#pragma once
+/// \file JobFixture.hpp
+/// Helpers for physics tests that run whole jobs through the engine's job interface.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/jobs/RunJob.hpp"
+
+namespace rotorsweep::test {
+
+/// A centrally hinged, flap-only rigid blade with the textbook assumptions of REFERENCE
+/// section 2: small angles, no reverse flow, no drag, no cutout or tip loss, constant inflow.
+inline nlohmann::json textbook_flap_job(double lock, double p, double mu) {
+  return {{"schema", "rotorsweep.job/1"},
+          {"analysis", "damping"},
+          {"rotor",
+           {{"blades", 4},
+            {"solidity", 0.07},
+            {"lock_number", lock},
+            {"blade", {{"model", "rigid"}, {"dofs", {"flap"}}, {"flap_frequency_per_rev", p}}},
+            {"airfoil", {{"cd0", 0.0}}}}},
+          {"aero", {{"model", "quasi_steady"}, {"small_angle", true}, {"reverse_flow", false}}},
+          {"inflow", {{"model", "constant"}, {"lambda", 0.03}}},
+          {"condition", {{"advance_ratio", mu}}},
+          {"trim", {{"type", "fixed_controls"}, {"controls_deg", {{"theta0", 5.0}}}}}};
+}
+
+inline nlohmann::json load_example(const std::string& name) {
+  std::ifstream in(std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/" + name);
+  return nlohmann::json::parse(in);
+}
+
+/// Runs a job and fails the test (with the error) unless it is ok.
+inline nlohmann::json run_ok(const nlohmann::json& spec, int threads = 1) {
+  jobs::RunOptions opt;
+  opt.omp_threads = threads;
+  nlohmann::json r = jobs::run_job(spec, opt);
+  EXPECT_EQ(r.at("status"), "ok") << r.value("error", "");
+  return r;
+}
+
+/// The damping mode with the given label.
+inline nlohmann::json mode(const nlohmann::json& result, const std::string& label) {
+  for (const auto& m : result.at("damping").at("modes"))
+    if (m.at("label") == label) return m;
+  ADD_FAILURE() << "no mode " << label << " in " << result.at("damping").dump();
+  return nlohmann::json::object();
+}
+
+}  // namespace rotorsweep::test
