@@ -1,5 +1,357 @@
-// Temporary: the study commands arrive with the scheduler (issue 3).
+/// \file StudyCommands.cpp
+/// `run`, `status`, `query`, `export`, `explain`: studies and the result store.
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
 #include "app/Commands.hpp"
+#include "app/StudyJobKinds.hpp"
+#include "scheduler/Explain.hpp"
+#include "scheduler/QueryResult.hpp"
+#include "scheduler/Store.hpp"
+#include "scheduler/StoreSchema.hpp"
+#include "scheduler/Study.hpp"
+#include "scheduler/Sweep.hpp"
+#include "scheduler/SystemFacts.hpp"
+
 namespace rotorsweep::app {
-void add_study_commands(CLI::App&, int&) {}
+namespace {
+
+constexpr std::size_t kMaxListedFailures = 50;
+
+/// Options of `run` (and of `explain`, which shares the study and database ones).
+struct RunArgs {
+  std::string study;
+  std::string db;
+  int workers = 0;
+  bool force = false;
+  bool retry_failed = false;
+  bool dry_run = false;
+  std::string progress = "auto";
+  double timeout_s = 0;
+  int retries = 0;
+  std::string tag;
+  std::size_t limit = 5;
+};
+
+/// Options of `status`, `query`, `export`.
+struct StoreArgs {
+  std::string db;
+  std::string sql;
+  std::string study;
+  std::string query_format = "table";
+  std::string export_format = "csv";
+  std::string output;
+};
+
+std::string default_db(const sched::Study& study) { return "results/" + study.name() + ".sqlite"; }
+
+/// Loads a study or prints why not; nullptr means exit 2.
+std::unique_ptr<sched::Study> load_study(const std::string& path) {
+  try {
+    return std::make_unique<sched::Study>(sched::Study::load(path));
+  } catch (const std::exception& e) {
+    std::cerr << "rotorsweep: invalid study " << path << ": " << e.what() << "\n";
+    return nullptr;
+  }
+}
+
+std::string plan_line(const sched::Study& study, const sched::SweepPlan& plan) {
+  std::ostringstream out;
+  out << "study " << study.name() << ": " << plan.points.size() << " points";
+  if (plan.points.size() != plan.product_size) {
+    out << " (" << plan.product_size - plan.points.size() << " excluded)";
+  }
+  out << ", " << plan.distinct_jobs << " distinct jobs: " << plan.cached_ok << " cached ok, "
+      << plan.new_jobs << " new, " << plan.cached_failed << " failed before";
+  return out.str();
+}
+
+void list_failures(const sched::SweepReport& report, const std::string& view) {
+  if (report.failures.empty()) return;
+  std::cout << "failed jobs (" << report.failures.size() << "):\n";
+  std::size_t shown = 0;
+  for (const sched::JobFailure& f : report.failures) {
+    if (shown++ == kMaxListedFailures) {
+      std::cout << "  ... " << report.failures.size() - kMaxListedFailures
+                << " more: SELECT * FROM " << view << " WHERE status <> 'ok'\n";
+      break;
+    }
+    std::cout << "  point " << f.point << " (" << f.point_description << "): " << f.status
+              << (f.from_cache ? " (stored earlier; --retry-failed re-runs it)" : "") << ": "
+              << f.error << "\n";
+  }
+}
+
+int run_command(const RunArgs& args) {
+  const auto study = load_study(args.study);
+  if (!study) return 2;
+  const std::string db = args.db.empty() ? default_db(*study) : args.db;
+  sched::SweepOptions options;
+  options.workers = args.workers;
+  options.force = args.force;
+  options.retry_failed = args.retry_failed;
+  options.dry_run = args.dry_run;
+  options.timeout_s = args.timeout_s;
+  options.retries = args.retries;
+  options.user_tag = args.tag;
+  options.command_line = sched::process_command_line();
+  options.progress_is_terminal = ::isatty(STDERR_FILENO) == 1;
+  try {
+    options.progress = sched::parse_progress_mode(args.progress);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "rotorsweep: " << e.what() << "\n";
+    return 2;
+  }
+  const sched::JobKindRegistry kinds = study_job_kinds();
+  sched::Sweep sweep(kinds, options);
+  sched::SweepReport report;
+  try {
+    report = sweep.run(*study, db);
+  } catch (const std::exception& e) {
+    std::cerr << "rotorsweep: invalid input: " << e.what() << "\n";
+    return 2;
+  }
+  if (report.interrupted && report.run_id == 0) {
+    std::cerr << "rotorsweep: interrupted while expanding the study; nothing was written\n";
+    return 130;
+  }
+  std::cout << plan_line(*study, report.plan) << "\n";
+  if (args.dry_run) {
+    std::cout << "dry run: would run " << report.plan.to_run.size() << " jobs on " << report.workers
+              << " workers x " << report.omp_threads << " threads; nothing was run or written\n";
+    list_failures(report, sched::study_view_name(study->name()));
+    return report.exit_code();
+  }
+  std::ostringstream ran;
+  ran.precision(3);
+  ran << "ran " << report.computed_ok + report.computed_failed << " jobs on " << report.workers
+      << " workers x " << report.omp_threads << " threads in " << report.wall_s
+      << " s: " << report.computed_ok << " ok, " << report.computed_failed << " failed";
+  std::cout << ran.str() << "\n";
+  std::string view = sched::study_view_name(study->name());
+  try {
+    sched::Store store = sched::Store::open_read_only(db);
+    view = store.study_view(study->name());
+  } catch (const std::exception&) {
+  }
+  std::cout << "database: " << db << " (run " << report.run_id << "; SELECT * FROM " << view
+            << ")\n";
+  list_failures(report, view);
+  if (!report.store_error.empty()) {
+    std::cerr << "rotorsweep: store error: " << report.store_error << "\n";
+  }
+  if (report.interrupted) {
+    std::cerr << "rotorsweep: interrupted: " << report.computed_ok + report.computed_failed
+              << " jobs committed, " << report.not_started
+              << " not started; run again to continue\n";
+  }
+  return report.exit_code();
+}
+
+int status_command(const StoreArgs& args) {
+  sched::Store store = sched::Store::open_read_only(args.db);
+  std::cout << "database " << args.db << " (store schema " << sched::latest_store_schema_version()
+            << ", SQLite " << sqlite3_libversion() << ")\n\n";
+  const sched::QueryResult studies = sched::QueryResult::run(store.db(), R"sql(
+SELECT s.name AS study, s.num_points AS points,
+       sum(j.status = 'ok') AS ok, sum(j.status = 'failed') AS failed,
+       sum(j.status = 'timeout') AS timeout, sum(j.status IS NULL) AS pending,
+       s.view_name AS view, r.started_at AS last_run, r.status AS last_run_status
+FROM studies s
+LEFT JOIN study_points sp ON sp.study_id = s.study_id
+LEFT JOIN jobs j ON j.job_key = sp.job_key
+LEFT JOIN runs r ON r.run_id = s.last_run_id
+GROUP BY s.study_id ORDER BY s.name)sql");
+  std::cout << studies.to_table() << "\n";
+  const sched::QueryResult jobs = sched::QueryResult::run(store.db(), R"sql(
+SELECT count(*) AS jobs, coalesce(sum(status = 'ok'), 0) AS ok,
+       coalesce(sum(status = 'failed'), 0) AS failed, coalesce(sum(status = 'timeout'), 0) AS timeout,
+       (SELECT count(*) FROM runs) AS runs,
+       (SELECT count(*) FROM runs WHERE status = 'running') AS unfinished_runs
+FROM jobs)sql");
+  std::cout << jobs.to_table();
+  return 0;
+}
+
+int print_rows(const sched::QueryResult& rows, const std::string& format,
+               const std::string& output) {
+  std::string text;
+  if (format == "table") {
+    text = rows.to_table();
+  } else if (format == "csv") {
+    text = rows.to_csv();
+  } else {
+    text = rows.to_json();
+  }
+  if (output.empty() || output == "-") {
+    std::cout << text;
+    return 0;
+  }
+  const std::filesystem::path parent = std::filesystem::path(output).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  std::ofstream out(output, std::ios::binary);
+  out << text;
+  if (!out) {
+    std::cerr << "rotorsweep: cannot write " << output << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+int query_command(const StoreArgs& args) {
+  sched::Store store = sched::Store::open_read_only(args.db);  // SQLITE_OPEN_READONLY
+  sched::QueryResult rows;
+  try {
+    rows = sched::QueryResult::run(store.db(), args.sql);
+  } catch (const std::exception& e) {
+    std::cerr << "rotorsweep: query failed: " << e.what() << "\n";
+    return 2;
+  }
+  return print_rows(rows, args.query_format, args.output);
+}
+
+int export_command(const StoreArgs& args) {
+  sched::Store store = sched::Store::open_read_only(args.db);
+  const std::string view = store.study_view(args.study);
+  if (view.empty()) {
+    const sched::QueryResult names =
+        sched::QueryResult::run(store.db(), "SELECT group_concat(name, ', ') FROM studies");
+    std::cerr << "rotorsweep: no study \"" << args.study << "\" in " << args.db
+              << " (studies: " << sched::cell_text(names.rows.at(0).at(0)) << ")\n";
+    return 2;
+  }
+  const sched::QueryResult rows = sched::QueryResult::run(
+      store.db(), "SELECT * FROM " + sched::sql_identifier(view) + " ORDER BY point_index");
+  return print_rows(rows, args.export_format, args.output);
+}
+
+std::string value_text(const std::optional<nlohmann::json>& v) {
+  return v ? v->dump() : "(absent)";
+}
+
+int explain_command(const RunArgs& args) {
+  const auto study = load_study(args.study);
+  if (!study) return 2;
+  const std::string db = args.db.empty() ? default_db(*study) : args.db;
+  const sched::JobKindRegistry kinds = study_job_kinds();
+  sched::SweepOptions options;
+  options.progress = sched::ProgressMode::none;
+  sched::Sweep sweep(kinds, options);
+  sched::StudyExplanation e;
+  try {
+    e = sched::explain_study(sweep, kinds, *study, db, args.limit);
+  } catch (const std::exception& ex) {
+    std::cerr << "rotorsweep: invalid input: " << ex.what() << "\n";
+    return 2;
+  }
+  std::cout << plan_line(*study, e.plan) << "\n";
+  std::cout << "  cached: " << e.plan.cached_ok << "\n  new:    " << e.plan.new_jobs
+            << "\n  failed: " << e.plan.cached_failed << "\n";
+  if (!std::filesystem::exists(db)) std::cout << "(no database " << db << " yet)\n";
+  for (const sched::PointExplanation& p : e.points) {
+    std::cout << "\npoint " << p.point << " (" << p.description << "): " << p.state << ", key "
+              << p.key.substr(0, 16) << "\n";
+    if (!p.error.empty())
+      std::cout << "  stored error: " << p.error << " (--retry-failed re-runs it)\n";
+    if (p.state != "new") continue;
+    if (!p.same_spec_key.empty()) {
+      std::cout << "  the same spec is stored under model version " << p.same_spec_model_version
+                << " (key " << p.same_spec_key.substr(0, 16)
+                << "): the physics model version changed\n";
+    }
+    if (p.nearest_key.empty()) {
+      std::cout << "  no cached job of this kind to compare with\n";
+      continue;
+    }
+    std::cout << "  nearest cached job " << p.nearest_key.substr(0, 16) << " differs at "
+              << p.differences.size() << " path(s):\n";
+    for (const sched::SpecDifference& d : p.differences) {
+      std::cout << "    " << d.pointer << ": " << value_text(d.from) << " -> " << value_text(d.to)
+                << "\n";
+    }
+  }
+  const std::uint64_t missing = e.plan.new_jobs + e.plan.cached_failed;
+  if (missing > e.points.size()) {
+    std::cout << "\n(" << missing - e.points.size() << " more not shown; --limit N)\n";
+  }
+  return 0;
+}
+
+/// Runs a command body, mapping exceptions to exit code 2 with a message.
+template <typename F>
+void guarded(int& exit_code, F&& body) {
+  try {
+    exit_code = body();
+  } catch (const std::exception& e) {
+    std::cerr << "rotorsweep: error: " << e.what() << "\n";
+    exit_code = 2;
+  }
+}
+
+}  // namespace
+
+void add_study_commands(CLI::App& cli, int& exit_code) {
+  auto run_args = std::make_shared<RunArgs>();
+  auto* run = cli.add_subcommand("run", "run a study: every point not yet stored ok");
+  run->add_option("STUDY", run_args->study, "study file (rotorsweep.study/1)")->required();
+  run->add_option("--db", run_args->db, "result database (default: results/<study name>.sqlite)");
+  run->add_option("-j,--jobs", run_args->workers, "worker threads (default: the cores)")
+      ->check(CLI::Range(1, 1024));
+  run->add_flag("--force", run_args->force, "recompute results already stored ok");
+  run->add_flag("--retry-failed", run_args->retry_failed, "re-run failed and timed-out jobs");
+  run->add_flag("--dry-run", run_args->dry_run,
+                "expand, validate and count; run and write nothing");
+  run->add_option("--progress", run_args->progress, "auto, bar, plain or none")
+      ->check(CLI::IsMember({"auto", "bar", "plain", "none"}));
+  run->add_option("--timeout", run_args->timeout_s,
+                  "per-job limit in seconds, judged when the job returns (0: none)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--retries", run_args->retries, "extra attempts for jobs that throw")
+      ->check(CLI::Range(0, 100));
+  run->add_option("--tag", run_args->tag, "a note stored with the run");
+  run->callback(
+      [&exit_code, run_args] { guarded(exit_code, [&] { return run_command(*run_args); }); });
+
+  auto store_args = std::make_shared<StoreArgs>();
+  auto* status = cli.add_subcommand("status", "counts by study and status");
+  status->add_option("--db", store_args->db, "result database")->required();
+  status->callback([&exit_code, store_args] {
+    guarded(exit_code, [&] { return status_command(*store_args); });
+  });
+
+  auto* query = cli.add_subcommand("query", "run SQL on a database (read-only)");
+  query->add_option("--db", store_args->db, "result database")->required();
+  query->add_option("--sql", store_args->sql, "one SQL statement")->required();
+  query->add_option("--format", store_args->query_format, "table (default), csv or json")
+      ->check(CLI::IsMember({"table", "csv", "json"}));
+  query->add_option("-o,--output", store_args->output, "write to this file instead of stdout");
+  query->callback(
+      [&exit_code, store_args] { guarded(exit_code, [&] { return query_command(*store_args); }); });
+
+  auto* exp = cli.add_subcommand("export", "a study's axis values and outputs as a flat table");
+  exp->add_option("--db", store_args->db, "result database")->required();
+  exp->add_option("--study", store_args->study, "study name")->required();
+  exp->add_option("--format", store_args->export_format, "csv (default) or json")
+      ->check(CLI::IsMember({"csv", "json"}));
+  exp->add_option("-o,--output", store_args->output, "output file (default: stdout)");
+  exp->callback([&exit_code, store_args] {
+    guarded(exit_code, [&] { return export_command(*store_args); });
+  });
+
+  auto* explain =
+      cli.add_subcommand("explain", "what would run, what is cached, why a point misses");
+  explain->add_option("STUDY", run_args->study, "study file")->required();
+  explain->add_option("--db", run_args->db,
+                      "result database (default: results/<study name>.sqlite)");
+  explain->add_option("--limit", run_args->limit, "points to explain (default 5)");
+  explain->callback(
+      [&exit_code, run_args] { guarded(exit_code, [&] { return explain_command(*run_args); }); });
+}
+
 }  // namespace rotorsweep::app

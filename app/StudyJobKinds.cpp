@@ -1,0 +1,113 @@
+/// \file StudyJobKinds.cpp
+#include "app/StudyJobKinds.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "engine/core/SpecError.hpp"
+#include "engine/jobs/RunJob.hpp"
+
+namespace rotorsweep::app {
+namespace {
+
+void check_count(const nlohmann::json& spec, const char* name) {
+  const auto it = spec.find(name);
+  if (it == spec.end()) return;
+  if (!it->is_number_integer() || it->get<long long>() < 0 || it->get<long long>() > 600000) {
+    throw SpecError(std::string("/") + name, "an integer from 0 to 600000 (milliseconds)");
+  }
+}
+
+void check_bool(const nlohmann::json& spec, const char* name) {
+  const auto it = spec.find(name);
+  if (it != spec.end() && !it->is_boolean()) throw SpecError(std::string("/") + name, "a boolean");
+}
+
+}  // namespace
+
+sched::JobKind engine_job_kind() {
+  sched::JobKind k;
+  k.name = "rotorsweep.job/1";
+  k.model_version = jobs::model_version();
+  k.validate = [](const nlohmann::json& spec) { jobs::validate_job(spec); };
+  k.normalize = [](const nlohmann::json& spec) { return jobs::normalize_job(spec); };
+  k.run = [](const nlohmann::json& spec, int omp_threads) {
+    jobs::RunOptions options;
+    options.omp_threads = omp_threads;
+    return jobs::run_job(spec, options);
+  };
+  k.info = jobs::engine_info();
+  return k;
+}
+
+sched::JobKind test_job_kind() {
+  sched::JobKind k;
+  k.name = "rotorsweep.testjob/1";
+  k.model_version = "testjob-1";
+  k.validate = [](const nlohmann::json& spec) {
+    if (!spec.is_object()) throw SpecError("", "a JSON object");
+    check_count(spec, "sleep_ms");
+    check_count(spec, "burn_ms");
+    check_bool(spec, "fail");
+    check_bool(spec, "throw");
+    if (spec.contains("x") && !spec["x"].is_number()) throw SpecError("/x", "a number");
+  };
+  k.normalize = [](const nlohmann::json& spec) {
+    nlohmann::json out = spec;
+    for (const char* name : {"sleep_ms", "burn_ms"}) {
+      if (!out.contains(name)) out[name] = 0;
+    }
+    for (const char* name : {"fail", "throw"}) {
+      if (!out.contains(name)) out[name] = false;
+    }
+    if (!out.contains("x")) out["x"] = 0;
+    if (!out.contains("analysis")) out["analysis"] = "echo";
+    return out;
+  };
+  k.run = [](const nlohmann::json& spec, int) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double x = spec.at("x").get<double>();
+    if (spec.at("throw").get<bool>())
+      throw std::runtime_error("testjob: asked to throw at x=" + spec["x"].dump());
+    std::this_thread::sleep_for(std::chrono::milliseconds(spec.at("sleep_ms").get<int>()));
+    // CPU-bound work: a deterministic recurrence until burn_ms of wall time have passed.
+    double acc = 0;
+    const auto burn = std::chrono::milliseconds(spec.at("burn_ms").get<int>());
+    while (std::chrono::steady_clock::now() - t0 < burn) {
+      for (int i = 0; i < 10000; ++i) acc = std::sin(acc + 1e-3 * i);
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    nlohmann::json summary = {{"termination", "ok"},  {"message", ""},
+                              {"iterations", 1},      {"rhs_evaluations", 0},
+                              {"residual_norm", 0.0}, {"wall_s", wall + 0.0 * acc}};
+    if (spec.at("fail").get<bool>()) {
+      summary["termination"] = "max_iterations";
+      return nlohmann::json{{"schema", "rotorsweep.result/1"},
+                            {"status", "failed"},
+                            {"error", "testjob: asked to fail at x=" + spec["x"].dump()},
+                            {"analysis", spec["analysis"]},
+                            {"summary", summary}};
+    }
+    return nlohmann::json{{"schema", "rotorsweep.result/1"},
+                          {"status", "ok"},
+                          {"analysis", spec["analysis"]},
+                          {"echo", spec},
+                          {"value", x * x},
+                          {"modes", {{{"label", "m1"}, {"sigma", -x}}}},
+                          {"summary", summary}};
+  };
+  k.info = {{"version", "testjob"}, {"model_version", "testjob-1"}};
+  return k;
+}
+
+sched::JobKindRegistry study_job_kinds() {
+  sched::JobKindRegistry kinds;
+  kinds.add(engine_job_kind());
+  kinds.add(test_job_kind());
+  return kinds;
+}
+
+}  // namespace rotorsweep::app
