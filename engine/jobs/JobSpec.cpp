@@ -222,7 +222,7 @@ JobSpec parse_job_spec(const json& raw) {
   t.beta1s_target = deg(r.number("/trim/targets/beta1s_deg", -30, 30));
   t.tolerance = r.number("/trim/tolerance", 0, 1e-2, true);
   t.max_iterations = r.integer("/trim/max_iterations", 1, 200);
-  if (t.type == TrimType::kWindTunnel) {
+  if (t.type == TrimType::kWindTunnel && s.analysis != Analysis::kModes) {
     if (!c.has_CT) throw SpecError("/condition/CT", "wind_tunnel trim needs CT, CT_sigma or CW");
     if (!b.dofs.flap)
       throw SpecError("/rotor/blade/dofs", "wind_tunnel trim targets flapping: include \"flap\"");

@@ -74,10 +74,11 @@ TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const Rot
   model.set_inputs(in);
 
   CvodeIntegrator integ(model, opt.integ);
-  // The residual needs only means and first harmonics of smooth periodic signals: 24 samples
-  // give them to roundoff (aliasing from harmonics >= 23); the output uses opt.samples.
-  const int K = samples_per_rev(std::min(opt.samples, 24), cfg.blades);
-  const int K_out = samples_per_rev(opt.samples, cfg.blades);
+  // The residual's thrust and flapping use the same samples as the reported result, so the
+  // reported trim meets its targets to the tolerance (loads are not smooth where reverse flow
+  // starts, so fewer samples would alias at the 1e-8 level).
+  const int K = samples_per_rev(opt.samples, cfg.blades);
+  const int K_out = K;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(L.n);
   if (model.period() != 0.0) {
     for (int k = 0; k < opt.transient_periods; ++k) x = integ.integrate(0.0, x, units::kTwoPi);
