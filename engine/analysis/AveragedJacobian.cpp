@@ -30,8 +30,7 @@ Eigen::MatrixXd averaged_jacobian(const OdeSystem& sys, const Eigen::VectorXd& x
                          " at psi = " + std::to_string(psi[k]) + " rad");
     sum += J;
   }
-  if (rhs_evaluations != nullptr)
-    *rhs_evaluations = integrator.rhs_evaluations() + 2L * n * points;
+  if (rhs_evaluations != nullptr) *rhs_evaluations = integrator.rhs_evaluations() + 2L * n * points;
   return sum / static_cast<double>(points);
 }
 

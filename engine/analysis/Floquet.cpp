@@ -84,8 +84,7 @@ FloquetResult floquet(const OdeSystem& sys, const Eigen::VectorXd& x0_periodic,
       if (omega > 0.0)
         out.modes.push_back(make_mode({sigma, omega}, L, V.col(j), states));
       else
-        out.modes.push_back(
-            make_mode({sigma, -omega}, std::conj(L), V.col(j).conjugate(), states));
+        out.modes.push_back(make_mode({sigma, -omega}, std::conj(L), V.col(j).conjugate(), states));
     } else {
       const double theta = L.real() > 0.0 ? 0.0 : std::numbers::pi;
       const double omega = std::abs(nearest_branch(theta, std::abs(mu[match[j]].imag()), T));

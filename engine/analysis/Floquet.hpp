@@ -11,7 +11,7 @@
 namespace rotorsweep {
 
 struct FloquetOptions {
-  IntegratorOptions integ;    ///< integration of the variational equations and of the orbit
+  IntegratorOptions integ;  ///< integration of the variational equations and of the orbit
   /// Directional-derivative and Jacobian step, times the state scales. 1e-5 rather than 1e-6:
   /// the roundoff of a central difference, ~eps_mach / fd_eps relative, acts as noise on the
   /// variational right-hand side; at 1e-6 it is ~1e-10, the integrator's rtol, and CVODE's

@@ -11,8 +11,8 @@
 namespace rotorsweep {
 
 struct FloquetResult {
-  Eigen::MatrixXd monodromy;  ///< Phi(T), n x n (constant coefficients: exp(2 pi A))
-  double determinant = 0.0;   ///< det Phi(T) (Liouville: exp of the integral of trace A)
+  Eigen::MatrixXd monodromy;         ///< Phi(T), n x n (constant coefficients: exp(2 pi A))
+  double determinant = 0.0;          ///< det Phi(T) (Liouville: exp of the integral of trace A)
   std::vector<StabilityMode> modes;  ///< by increasing frequency, labelled
   Summary summary;
 };

@@ -34,8 +34,8 @@ PeriodicSolution solve_equilibrium(OdeSystem& sys, const Eigen::VectorXd& guess,
   ko.fscale = scale;
   ko.fd_eps = opt.fd_eps;
   KinsolSolver solver(
-      sys.size(), [&sys](const Eigen::VectorXd& u, Eigen::VectorXd& F) { return sys.rhs(0.0, u, F); },
-      ko);
+      sys.size(),
+      [&sys](const Eigen::VectorXd& u, Eigen::VectorXd& F) { return sys.rhs(0.0, u, F); }, ko);
   PeriodicSolution sol;
   sol.x0 = guess;
   sol.summary = solver.solve(sol.x0);

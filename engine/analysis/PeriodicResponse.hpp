@@ -23,10 +23,10 @@ struct PeriodicOptions {
 };
 
 struct PeriodicSolution {
-  Eigen::VectorXd x0;    ///< state at psi = 0 on the periodic orbit (or the equilibrium)
+  Eigen::VectorXd x0;  ///< state at psi = 0 on the periodic orbit (or the equilibrium)
   bool converged = false;
-  double defect = 0.0;   ///< max_i |G_i| / scale_i at x0 (dimensionless)
-  Summary summary;       ///< iterations = Newton iterations; residual_norm = max |G_i|
+  double defect = 0.0;  ///< max_i |G_i| / scale_i at x0 (dimensionless)
+  Summary summary;      ///< iterations = Newton iterations; residual_norm = max |G_i|
 };
 
 /// Periodic orbit through psi = 0 of a system with period T = sys.period() > 0: integrates

@@ -14,11 +14,11 @@ namespace rotorsweep {
 /// once, with omega > 0; non-oscillatory ones with omega = 0 (or 1/2 + k for a negative real
 /// Floquet multiplier).
 struct StabilityMode {
-  std::string label;                 ///< "flap1", "lag1", "torsion2", "inflow1", "mode1", ...
-  std::complex<double> multiplier;   ///< Floquet multiplier exp(s T); exp(2 pi s) for eigen
-  double sigma = 0.0;                ///< real part of s, 1/rev (< 0: stable)
-  double frequency_per_rev = 0.0;    ///< imaginary part of s, /rev, ambiguity resolved (>= 0)
-  double damping_ratio = 0.0;        ///< -sigma / sqrt(sigma^2 + omega^2) (0 when s = 0)
+  std::string label;                ///< "flap1", "lag1", "torsion2", "inflow1", "mode1", ...
+  std::complex<double> multiplier;  ///< Floquet multiplier exp(s T); exp(2 pi s) for eigen
+  double sigma = 0.0;               ///< real part of s, 1/rev (< 0: stable)
+  double frequency_per_rev = 0.0;   ///< imaginary part of s, /rev, ambiguity resolved (>= 0)
+  double damping_ratio = 0.0;       ///< -sigma / sqrt(sigma^2 + omega^2) (0 when s = 0)
   std::map<std::string, double> participation;  ///< displacement family -> share, sums to 1
   Eigen::VectorXcd eigenvector;  ///< unit 2-norm; largest scaled component real positive
 };

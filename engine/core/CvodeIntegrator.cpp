@@ -54,6 +54,8 @@ struct CvodeIntegrator::Impl {
   long steps_done = 0;  // steps of calls before the current re-initialisation
   std::string cvode_message;
   std::string rhs_message;
+  long recoverable_failures = 0;  // of the current call
+  double last_recoverable_psi = 0.0;
 
   Impl(OdeSystem& s, IntegratorOptions o) : sys(&s), opt(std::move(o)), n(s.size()) {
     validate();
@@ -136,17 +138,26 @@ struct CvodeIntegrator::Impl {
       ++self->rhs_count;
       self->x = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(yv), self->n);
       const int rc = self->sys->rhs(t, self->x, self->xdot);
-      if (rc != 0) {
-        if (rc < 0) self->rhs_message = "OdeSystem::rhs returned " + std::to_string(rc) +
-                                        " at psi = " + format_psi(t);
+      if (rc > 0) {
+        ++self->recoverable_failures;
+        self->last_recoverable_psi = t;
+        return rc;
+      }
+      if (rc < 0) {
+        self->rhs_message =
+            "OdeSystem::rhs returned " + std::to_string(rc) + " at psi = " + format_psi(t);
         return rc;
       }
       if (self->xdot.size() != self->n) {
-        self->rhs_message = "OdeSystem::rhs resized its output to " +
-                            std::to_string(self->xdot.size()) + " states";
+        self->rhs_message =
+            "OdeSystem::rhs resized its output to " + std::to_string(self->xdot.size()) + " states";
         return -1;
       }
-      if (!self->xdot.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
+      if (!self->xdot.allFinite()) {  // recoverable: CVODE retries with a smaller step
+        ++self->recoverable_failures;
+        self->last_recoverable_psi = t;
+        return 1;
+      }
       Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ydot), self->n) = self->xdot;
       return 0;
     } catch (const std::exception& e) {
@@ -201,6 +212,7 @@ struct CvodeIntegrator::Impl {
     steps_done += current_steps();
     cvode_message.clear();
     rhs_message.clear();
+    recoverable_failures = 0;
     Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y), n) = x0;
     check(CVodeReInit(mem, psi0, y), "CVodeReInit");
     check(CVodeSVtolerances(mem, opt.rtol, atol), "CVodeSVtolerances");
@@ -225,6 +237,10 @@ struct CvodeIntegrator::Impl {
         what += ": more than max_steps = " + std::to_string(opt.max_steps) + " steps";
       if (!cvode_message.empty()) what += "; " + cvode_message;
       if (!rhs_message.empty()) what += "; " + rhs_message;
+      if (recoverable_failures > 0)
+        what += "; " + std::to_string(recoverable_failures) +
+                " recoverable rhs failures (non-zero positive code or non-finite derivative), " +
+                "the last at psi = " + format_psi(last_recoverable_psi);
       throw PhysicsError(what);
     }
   }

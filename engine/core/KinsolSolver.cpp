@@ -175,8 +175,7 @@ struct KinsolSolver::Impl {
       } catch (...) {
         return -1;
       }
-      if (self->Juser.rows() != n || self->Juser.cols() != n || !self->Juser.allFinite())
-        return 1;
+      if (self->Juser.rows() != n || self->Juser.cols() != n || !self->Juser.allFinite()) return 1;
       Jmap = self->Juser;
       return 0;
     }
