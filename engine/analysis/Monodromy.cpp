@@ -35,6 +35,7 @@ Monodromy compute_monodromy(const OdeSystem& sys, const Eigen::VectorXd& x0, dou
   Monodromy out;
   out.matrix.setZero(n, n);
   std::vector<std::string> errors(n);
+  std::vector<char> failed(n, 0);
 
   auto column = [&](int t, int i) {
     try {
@@ -42,11 +43,17 @@ Monodromy compute_monodromy(const OdeSystem& sys, const Eigen::VectorXd& x0, dou
       vs.set_seed_column(i);
       const Eigen::VectorXd z = integrators[t]->integrate(0.0, vs.seed(x0, i), period);
       out.matrix.col(i) = z.tail(n);  // distinct columns: no race
-    } catch (const std::exception& e) {
-      errors[i] = e.what();
-      if (errors[i].empty()) errors[i] = "unknown error";
-    } catch (...) {
-      errors[i] = "unknown error";
+    } catch (...) {                   // nothing may leave an OpenMP region
+      failed[i] = 1;
+      try {
+        throw;
+      } catch (const std::exception& e) {
+        try {
+          errors[i] = e.what();
+        } catch (...) {
+        }
+      } catch (...) {
+      }
     }
   };
 
@@ -65,8 +72,9 @@ Monodromy compute_monodromy(const OdeSystem& sys, const Eigen::VectorXd& x0, dou
   }
 
   for (int i = 0; i < n; ++i)
-    if (!errors[i].empty())
-      throw PhysicsError("monodromy column " + std::to_string(i) + ": " + errors[i]);
+    if (failed[i])
+      throw PhysicsError("monodromy column " + std::to_string(i) + ": " +
+                         (errors[i].empty() ? std::string("unknown error") : errors[i]));
 
   for (const auto& s : systems) out.summary.rhs_evaluations += s->base_evaluations();
   out.summary.termination = "ok";

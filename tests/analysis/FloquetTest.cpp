@@ -10,6 +10,7 @@
 #include "engine/analysis/AveragedJacobian.hpp"
 #include "engine/analysis/ConstantCoefficient.hpp"
 #include "engine/analysis/Floquet.hpp"
+#include "engine/core/SpecError.hpp"
 #include "tests/analysis/TestSystems.hpp"
 
 namespace rotorsweep {
@@ -268,6 +269,24 @@ TEST(Floquet, AveragedJacobianOfFlappingEquation) {
   Eigen::Matrix2d exact;
   exact << 0.0, 1.0, -1.1 * 1.1, -1.0;
   EXPECT_LE((Abar - exact).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// A failing column surfaces as PhysicsError naming the lowest failing column, for any thread
+// count (no exception may leave the OpenMP region).
+TEST(Floquet, FailingColumnRaisesPhysicsError) {
+  for (int threads : {1, 2}) {
+    FailingSystem sys(3.0, -2);
+    FloquetOptions opt;
+    opt.threads = threads;
+    try {
+      floquet(sys, Eigen::Vector2d(1.0, 0.0), opt);
+      FAIL() << "no exception";
+    } catch (const PhysicsError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("monodromy column 0"), std::string::npos) << what;
+      EXPECT_NE(what.find("CV_RHSFUNC_FAIL"), std::string::npos) << what;
+    }
+  }
 }
 
 TEST(Assignment, HungarianFindsTheOptimum) {
