@@ -5,6 +5,22 @@
 
 namespace rotorsweep::aero {
 
+namespace {
+
+/// Linear-lift angle function g(alpha), c_l = a g(alpha), alpha in [-pi/2, pi/2]:
+/// g = alpha [1 - (2 alpha / pi)^8]. It equals alpha to 6e-6 (relative) up to 20 deg and to
+/// 1.5e-4 at 30 deg, is a polynomial (so spanwise quadrature keeps converging geometrically),
+/// is odd and vanishes at +-90 deg, where the linear model has no meaning anyway. The lift is
+/// therefore continuous and once differentiable through the reverse-flow boundary U_T = 0,
+/// where alpha jumps by pi, which keeps the integrator's steps long.
+double lift_angle(double alpha) {
+  const double t = 2.0 * alpha / std::numbers::pi;
+  const double t2 = t * t, t4 = t2 * t2;
+  return alpha * (1.0 - t4 * t4);
+}
+
+}  // namespace
+
 QuasiSteady::QuasiSteady(const AirfoilParams& airfoil, const AeroOptions& options,
                          double lock_number, double chord)
     : airfoil_(airfoil),
@@ -34,7 +50,7 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
     const double f = options_.reverse_flow ? 1.0 : sg;
     const double speed = std::hypot(ut, up);
     alpha = std::atan2(-up34 * sg, std::abs(ut));
-    const double cl = lifting ? a * alpha : 0.0;
+    const double cl = lifting ? a * lift_angle(alpha) : 0.0;
     const double cd = airfoil_.cd0;
     fy = qfac_ * speed * (-cl * up - cd * ut) * f;
     fz = qfac_ * speed * (cl * ut - cd * up) * f;

@@ -11,6 +11,9 @@
 ///           flow from the trailing edge), lift normal to the relative flow, drag along it;
 ///   small:  F_z = (gamma/2)(U_T^2 theta - U_T U_P34), F_y = -(gamma/2)(U_T U_P theta -
 ///           U_P U_P34) - (gamma/2a) cd0 U_T^2 (the textbook strip theory).
+/// Exact mode uses c_l = a alpha [1 - (2 alpha / pi)^8]: linear to 6e-6 up to 20 deg, zero at
+/// 90 deg (where the linear model has no meaning), so the loads stay continuous where the flow
+/// reverses (lift_angle() in the source).
 /// reverse_flow = false continues the forward-flow formulas into the reverse-flow region
 /// (as the textbook flap equation does); true gives the physical loads there.
 /// Apparent mass (Theodorsen's noncirculatory terms): normal force

@@ -58,7 +58,8 @@ class CvodeIntegrator {
   /// is psi1, so the result is the end of a step landing on psi1 (no interpolation).
   Eigen::VectorXd integrate(double psi0, const Eigen::VectorXd& x0, double psi1);
 
-  /// Same, writing into `x1` (resized if needed; no allocation when already sized).
+  /// Same, writing into `x1` (resized if needed; no allocation when already sized). `x1` may be
+  /// the same object as `x0`.
   void integrate(double psi0, const Eigen::VectorXd& x0, double psi1, Eigen::VectorXd& x1);
 
   /// States at each azimuth of `psi_out` (rad, monotone in the direction of integration from

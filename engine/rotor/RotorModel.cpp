@@ -84,7 +84,8 @@ Eigen::Vector3d RotorModel::air_velocity(double r, double psi_m) const {
 
 void RotorModel::blade_equations(double psi_m, const DofVec& q, const DofVec& qd, DofMat& M,
                                  DofVec& f, std::vector<aero::SectionLoads>* loads,
-                                 std::vector<structure::PointKinematics>* kin) const {
+                                 std::vector<structure::PointKinematics>* kin,
+                                 Observed* obs) const {
   const auto pose = blade_.pose(blade_.angles(q, qd, pitch_input(psi_m)));
   blade_.structural(pose, q, qd, M, f);
   if (!config_.aerodynamics) return;
@@ -104,6 +105,12 @@ void RotorModel::blade_equations(double psi_m, const DofVec& q, const DofVec& qd
     }
     if (loads) (*loads)[k] = L;
     if (kin) (*kin)[k] = pk;
+    if (obs) {
+      // Steady parts only: the apparent-mass acceleration terms average out over a period.
+      obs->Fz += st.weight * L.force.z();
+      obs->Mz += st.weight * (pk.p.x() * L.force.y() - pk.p.y() * L.force.x() +
+                              L.moment * pk.frame(2, 0));
+    }
   }
 }
 
@@ -122,6 +129,36 @@ int RotorModel::rhs(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot)
     xdot.segment(off, ndof_) = qd;
     xdot.segment(off + ndof_, ndof_) = qdd;
   }
+  return 0;
+}
+
+int RotorModel::rhs_observed(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot,
+                             Observed& obs) {
+  ++rhs_count_;
+  obs = Observed{};
+  DofMat M(ndof_, ndof_);
+  DofVec f(ndof_);
+  const DofVec q = x.segment(0, ndof_);
+  const DofVec qd = x.segment(ndof_, ndof_);
+  blade_equations(psi, q, qd, M, f, nullptr, nullptr, &obs);
+  const DofVec qdd = M.llt().solve(f);
+  if (!qdd.allFinite()) return 1;
+  xdot.segment(0, ndof_) = qd;
+  xdot.segment(ndof_, ndof_) = qdd;
+  for (int m = 1; m < config_.simulated_blades; ++m) {
+    const int off = blade_offset(m);
+    const DofVec qm = x.segment(off, ndof_);
+    const DofVec qdm = x.segment(off + ndof_, ndof_);
+    blade_equations(psi + units::kTwoPi * m / config_.blades, qm, qdm, M, f, nullptr, nullptr);
+    const DofVec qddm = M.llt().solve(f);
+    if (!qddm.allFinite()) return 1;
+    xdot.segment(off, ndof_) = qdm;
+    xdot.segment(off + ndof_, ndof_) = qddm;
+  }
+  const int ib = blade_.dof_index("flap");
+  obs.beta = ib >= 0 ? x(ib) : config_.blade.precone;
+  obs.beta_cos = obs.beta * std::cos(psi);
+  obs.beta_sin = obs.beta * std::sin(psi);
   return 0;
 }
 

@@ -35,6 +35,15 @@ class RotorModel final : public OdeSystem {
   const RotorInputs& inputs() const { return inputs_; }
   void set_inputs(const RotorInputs& inputs) { inputs_ = inputs; }
 
+  /// Quantities whose azimuthal means give the trim residuals without sampling: the
+  /// reference blade's aerodynamic force along the shaft (Fz) and moment about it (Mz), over
+  /// I_beta Omega^2 / R and I_beta Omega^2, and beta, beta cos psi, beta sin psi (rad).
+  struct Observed {
+    double Fz = 0.0, Mz = 0.0, beta = 0.0, beta_cos = 0.0, beta_sin = 0.0;
+  };
+  /// rhs() that also returns the observed quantities at (psi, x).
+  int rhs_observed(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot, Observed& obs);
+
   /// Blade pitch (controls + excitation) at blade azimuth psi_m.
   structure::PitchInput pitch_input(double psi_m) const;
   /// Loads blade `m` (simulated) puts on the hub at azimuth psi, state x.
@@ -55,7 +64,8 @@ class RotorModel final : public OdeSystem {
   void blade_equations(double psi_m, const structure::DofVec& q, const structure::DofVec& qd,
                        structure::DofMat& M, structure::DofVec& f,
                        std::vector<aero::SectionLoads>* loads,
-                       std::vector<structure::PointKinematics>* kin) const;
+                       std::vector<structure::PointKinematics>* kin,
+                       Observed* obs = nullptr) const;
   Eigen::Vector3d air_velocity(double r, double psi_m) const;
 
   RotorConfig config_;

@@ -19,6 +19,64 @@ struct Layout {
   int size() const { return n + static_cast<int>(control.size()) + (momentum ? 1 : 0); }
 };
 
+/// The rotor with five quadrature states appended (the integrals over azimuth of the
+/// observed aerodynamic thrust and torque and of beta, beta cos psi, beta sin psi), so one
+/// integration over a revolution gives the periodicity defect and the trim quantities
+/// exactly, without output stops or sampling.
+class ObservedRotor final : public OdeSystem {
+ public:
+  static constexpr int kExtra = 5;
+  explicit ObservedRotor(RotorModel& model) : model_(&model) {
+    states_ = model.states();
+    for (const char* name : {"int_Fz", "int_Mz", "int_beta", "int_beta_cos", "int_beta_sin"}) {
+      StateInfo s;
+      s.name = name;
+      s.scale = 1.0;
+      states_.push_back(s);
+    }
+    head_.resize(model.size());
+    head_dot_.resize(model.size());
+  }
+  int size() const override { return model_->size() + kExtra; }
+  int rhs(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
+    ++rhs_count_;
+    const int n = model_->size();
+    head_ = x.head(n);
+    RotorModel::Observed o;
+    const int rc = model_->rhs_observed(psi, head_, head_dot_, o);
+    if (rc != 0) return rc;
+    xdot.head(n) = head_dot_;
+    xdot.tail<kExtra>() << o.Fz, o.Mz, o.beta, o.beta_cos, o.beta_sin;
+    return 0;
+  }
+  const std::vector<StateInfo>& states() const override { return states_; }
+  double period() const override { return model_->period(); }
+  std::unique_ptr<OdeSystem> clone() const override {
+    return std::make_unique<ObservedRotor>(*this);  // shares the model: single-thread use only
+  }
+
+ private:
+  RotorModel* model_;
+  std::vector<StateInfo> states_;
+  Eigen::VectorXd head_, head_dot_;
+};
+
+/// Trim quantities from the quadrature states at psi = 2 pi.
+struct Means {
+  double CT = 0.0, CQ = 0.0, beta0 = 0.0, beta1c = 0.0, beta1s = 0.0;
+};
+Means means(const RotorModel& model, const Eigen::VectorXd& end) {
+  const int n = model.size();
+  const double f = model.coefficient_factor();
+  Means m;
+  m.CT = f * end(n) / units::kTwoPi;
+  m.CQ = -f * end(n + 1) / units::kTwoPi;
+  m.beta0 = end(n + 2) / units::kTwoPi;
+  m.beta1c = end(n + 3) / units::kPi;
+  m.beta1s = end(n + 4) / units::kPi;
+  return m;
+}
+
 void apply(const Layout& L, const Eigen::VectorXd& u, RotorInputs& in) {
   for (std::size_t i = 0; i < L.control.size(); ++i) {
     const double v = u(L.n + static_cast<int>(i));
@@ -74,11 +132,10 @@ TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const Rot
   model.set_inputs(in);
 
   CvodeIntegrator integ(model, opt.integ);
-  // The residual's thrust and flapping use the same samples as the reported result, so the
-  // reported trim meets its targets to the tolerance (loads are not smooth where reverse flow
-  // starts, so fewer samples would alias at the 1e-8 level).
-  const int K = samples_per_rev(opt.samples, cfg.blades);
-  const int K_out = K;
+  ObservedRotor observed(model);
+  CvodeIntegrator integ_obs(observed, opt.integ);
+  Eigen::VectorXd xa = Eigen::VectorXd::Zero(model.size() + ObservedRotor::kExtra);
+  const int K_out = samples_per_rev(opt.samples, cfg.blades);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(L.n);
   if (model.period() != 0.0) {
     for (int k = 0; k < opt.transient_periods; ++k) x = integ.integrate(0.0, x, units::kTwoPi);
@@ -93,25 +150,39 @@ TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const Rot
   if (L.momentum) u(L.size() - 1) = in.lambda_i;
 
   const int ib = model.blade().dof_index("flap");
+  // Trim quantities of the current unknowns: exact azimuthal means from the quadrature
+  // states (periodic coefficients) or the equilibrium's loads (constant coefficients).
+  auto evaluate = [&](const Eigen::VectorXd& x0, Eigen::VectorXd& defect, Means& m) {
+    if (model.period() == 0.0) {
+      Eigen::VectorXd xdot(L.n);
+      if (model.rhs(0.0, x0, xdot) != 0) return false;
+      defect = xdot;
+      const BladeLoads b = model.blade_loads(0.0, x0, 0);
+      const double f = model.coefficient_factor();
+      m.CT = f * b.force.z();
+      m.CQ = -f * b.moment.z();
+      m.beta0 = b.beta;
+      return true;
+    }
+    xa.head(L.n) = x0;
+    xa.tail<ObservedRotor::kExtra>().setZero();
+    const Eigen::VectorXd end = integ_obs.integrate(0.0, xa, units::kTwoPi);
+    defect = end.head(L.n) - x0;
+    m = means(model, end);
+    return true;
+  };
   auto residual = [&](const Eigen::VectorXd& uu, Eigen::VectorXd& F) -> int {
     RotorInputs trial = in;
     apply(L, uu, trial);
     model.set_inputs(trial);
-    const Eigen::VectorXd x0 = uu.head(L.n);
-    PeriodicSamples s;
+    Eigen::VectorXd defect(L.n);
+    Means p;
     try {
-      s = sample_revolution(model, integ, x0, K);
+      if (!evaluate(uu.head(L.n), defect, p)) return 1;
     } catch (const PhysicsError&) {
       return 1;  // recoverable: KINSOL backtracks
     }
-    if (model.period() == 0.0) {
-      Eigen::VectorXd xdot(L.n);
-      if (model.rhs(0.0, x0, xdot) != 0) return 1;
-      F.head(L.n) = xdot;
-    } else {
-      F.head(L.n) = s.end_state - x0;
-    }
-    const RotorPerformance p = performance(model, s);
+    F.head(L.n) = defect;
     int row = L.n;
     if (problem.wind_tunnel) {
       F(row++) = p.CT - problem.CT_target;
@@ -163,6 +234,18 @@ TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const Rot
   sol.x0 = u.head(L.n);
   sol.samples = sample_revolution(model, integ, sol.x0, K_out);
   sol.performance = performance(model, sol.samples);
+  {  // the exact means replace the sampled ones
+    Eigen::VectorXd defect(L.n);
+    Means m;
+    evaluate(sol.x0, defect, m);
+    sol.performance.CT = m.CT;
+    sol.performance.CQ = m.CQ;
+    sol.performance.beta0 = m.beta0;
+    if (model.period() != 0.0) {
+      sol.performance.beta1c = m.beta1c;
+      sol.performance.beta1s = m.beta1s;
+    }
+  }
   sol.periodicity_defect = model.period() == 0.0 ? 0.0
                                                  : (sol.samples.end_state - sol.x0).cwiseAbs().maxCoeff();
   sol.converged = ks.termination == "ok";
