@@ -23,6 +23,10 @@ Database::Database(const std::string& path, Mode mode, int busy_timeout_ms)
       exec("PRAGMA journal_mode=WAL");
       exec("PRAGMA synchronous=NORMAL");
       exec("PRAGMA foreign_keys=ON");
+      // Keys are SHA-256 texts, so index inserts land on random pages: a cache large enough
+      // for the hot index pages keeps a batch from spilling to the WAL mid-transaction.
+      exec("PRAGMA cache_size=-65536");
+      exec("PRAGMA wal_autocheckpoint=16384");
     }
   } catch (...) {
     sqlite3_close(db_);

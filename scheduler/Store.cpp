@@ -11,21 +11,7 @@
 #include "scheduler/SystemFacts.hpp"
 
 namespace rotorsweep::sched {
-namespace {
-
-std::string info_text(const nlohmann::json& info, const char* name) {
-  const auto it = info.find(name);
-  if (it == info.end() || it->is_null()) return "";
-  return it->is_string() ? it->get<std::string>() : it->dump();
-}
-
-std::string library_version(const nlohmann::json& info, const char* name) {
-  const auto libs = info.find("libraries");
-  if (libs == info.end() || !libs->is_object()) return "";
-  return info_text(*libs, name);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string study_view_name(const std::string& study_name) {
   std::string out = "study_";
@@ -123,7 +109,7 @@ std::string Store::study_view_sql(const Study& study, std::int64_t study_id,
   sql +=
       ",\n  COALESCE(j.status, 'pending') AS status,\n  j.error AS error,\n  sp.job_key AS "
       "job_key\nFROM study_points sp\nLEFT JOIN jobs j ON j.job_key = sp.job_key\n"
-      "LEFT JOIN results r ON r.job_key = sp.job_key AND j.status = 'ok'\nWHERE sp.study_id = " +
+      "LEFT JOIN results r ON r.job_id = j.job_id AND j.status = 'ok'\nWHERE sp.study_id = " +
       std::to_string(study_id);
   return sql;
 }
@@ -210,7 +196,7 @@ bool Store::record_job(const JobRecord& r, bool force) {
       "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?10, ?11, ?11) "
       "ON CONFLICT(job_key) DO UPDATE SET status = excluded.status, error = excluded.error, "
       "attempts = jobs.attempts + excluded.attempts, last_run_id = excluded.last_run_id, "
-      "updated_at = excluded.updated_at WHERE jobs.status <> 'ok' OR ?12");
+      "updated_at = excluded.updated_at WHERE jobs.status <> 'ok' OR ?12 RETURNING job_id");
   job.bind(1, r.key).bind(2, r.kind);
   if (r.analysis.empty()) {
     job.bind_null(3);
@@ -229,41 +215,39 @@ bool Store::record_job(const JobRecord& r, bool force) {
   } else {
     job.bind_null(10);
   }
+  if (!job.step()) return false;  // already ok (another run finished it first)
+  const std::int64_t job_id = job.column_int(0);
   job.run();
-  if (db_->changes() == 0) return false;  // already ok (another run finished it first)
 
-  Statement& res = cached(upsert_result_,
-                          "INSERT INTO results(job_key, result) VALUES(?, ?) "
-                          "ON CONFLICT(job_key) DO UPDATE SET result = excluded.result");
-  res.bind(1, r.key).bind(2, r.result).run();
+  Statement& res = cached(
+      upsert_result_, "INSERT OR REPLACE INTO results(job_id, job_key, result) VALUES(?, ?, ?)");
+  res.bind(1, job_id).bind(2, r.key).bind(3, r.result).run();
 
   Statement& prov = cached(
       upsert_provenance_,
-      "INSERT OR REPLACE INTO provenance(job_key, run_id, engine_version, model_version, "
+      "INSERT OR REPLACE INTO provenance(job_id, job_key, run_id, engine_version, model_version, "
       "git_commit, git_dirty, compiler, cxx_flags, build_type, eigen_version, sundials_version, "
       "sqlite_version, nlohmann_json_version, host, workers, omp_threads, started_at, ended_at, "
       "wall_s, cpu_s, solver_wall_s, solver_summary, engine_info) "
-      "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-  const nlohmann::json& info = r.engine_info;
-  prov.bind(1, r.key).bind(3, info_text(info, "version"));
+      "VALUES(?24,?1,?2,?3,?4,?5,?6,?7,?8,?9,?10,?11,?12,?13,?14,?15,?16,?17,?18,?19,?20,?21,?22,"
+      "?23)");
+  static const EngineFacts kUnknown{};
+  const EngineFacts& e = r.engine ? *r.engine : kUnknown;
+  prov.bind(24, job_id).bind(1, r.key).bind(3, e.version);
   if (r.run_id > 0) {
     prov.bind(2, r.run_id);
   } else {
     prov.bind_null(2);
   }
-  prov.bind(4, r.model_version).bind(5, info_text(info, "git_commit"));
-  const auto dirty = info.find("git_dirty");
-  if (dirty != info.end() && dirty->is_boolean()) {
-    prov.bind(6, dirty->get<bool>() ? 1 : 0);
-  } else if (dirty != info.end() && dirty->is_number_integer()) {
-    prov.bind(6, dirty->get<int>());
+  prov.bind(4, r.model_version).bind(5, e.git_commit);
+  if (e.git_dirty) {
+    prov.bind(6, *e.git_dirty);
   } else {
     prov.bind_null(6);
   }
-  prov.bind(7, info_text(info, "compiler")).bind(8, info_text(info, "cxx_flags"));
-  prov.bind(9, info_text(info, "build_type")).bind(10, library_version(info, "eigen"));
-  prov.bind(11, library_version(info, "sundials")).bind(12, sqlite3_libversion());
-  prov.bind(13, library_version(info, "nlohmann_json")).bind(14, r.host).bind(15, r.workers);
+  prov.bind(7, e.compiler).bind(8, e.cxx_flags).bind(9, e.build_type).bind(10, e.eigen_version);
+  prov.bind(11, e.sundials_version).bind(12, sqlite3_libversion());
+  prov.bind(13, e.nlohmann_json_version).bind(14, r.host).bind(15, r.workers);
   prov.bind(16, r.omp_threads).bind(17, r.started_at).bind(18, r.ended_at).bind(19, r.wall_s);
   prov.bind(20, r.cpu_s);
   if (r.solver_wall_s >= 0) {
@@ -271,12 +255,16 @@ bool Store::record_job(const JobRecord& r, bool force) {
   } else {
     prov.bind_null(21);
   }
-  if (r.solver_summary.is_null()) {
+  if (r.solver_summary.empty()) {
     prov.bind_null(22);
   } else {
-    prov.bind(22, r.solver_summary.dump());
+    prov.bind(22, r.solver_summary);
   }
-  prov.bind(23, info.dump());
+  if (e.info_json.empty()) {
+    prov.bind_null(23);
+  } else {
+    prov.bind(23, e.info_json);
+  }
   prov.run();
   return true;
 }

@@ -72,7 +72,8 @@ CREATE TABLE study_points (          -- the current expansion of each study
 CREATE INDEX study_points_by_key ON study_points(job_key);
 
 CREATE TABLE jobs (                  -- one row per distinct job, shared by all studies
-  job_key       TEXT PRIMARY KEY,    -- sha256(canonical spec + "\n" + model_version)
+  job_id        INTEGER PRIMARY KEY,
+  job_key       TEXT NOT NULL UNIQUE, -- sha256(canonical spec + "\n" + model_version)
   kind          TEXT NOT NULL,       -- the spec's "schema", e.g. rotorsweep.job/1
   analysis      TEXT,                -- the spec's "analysis"
   model_version TEXT NOT NULL,
@@ -86,16 +87,16 @@ CREATE TABLE jobs (                  -- one row per distinct job, shared by all 
   created_at    TEXT NOT NULL,
   updated_at    TEXT NOT NULL
 );
-CREATE INDEX jobs_by_spec_hash ON jobs(spec_hash);
-CREATE INDEX jobs_by_kind_status ON jobs(kind, status);
 
 CREATE TABLE results (               -- physics only: byte-identical for one spec on any -j
-  job_key TEXT PRIMARY KEY REFERENCES jobs(job_key) ON DELETE CASCADE,
+  job_id  INTEGER PRIMARY KEY REFERENCES jobs(job_id) ON DELETE CASCADE,
+  job_key TEXT NOT NULL,             -- jobs.job_key (join on job_id: it is the indexed one)
   result  TEXT NOT NULL              -- result JSON without /summary/wall_s
 );
 
 CREATE TABLE provenance (            -- where the stored result came from
-  job_key          TEXT PRIMARY KEY REFERENCES jobs(job_key) ON DELETE CASCADE,
+  job_id           INTEGER PRIMARY KEY REFERENCES jobs(job_id) ON DELETE CASCADE,
+  job_key          TEXT NOT NULL,    -- jobs.job_key
   run_id           INTEGER REFERENCES runs(run_id),
   engine_version   TEXT,
   model_version    TEXT,
@@ -127,7 +128,7 @@ SELECT s.name AS study, sp.point_index, sp.axis_values, sp.job_key,
 FROM study_points sp
 JOIN studies s ON s.study_id = sp.study_id
 LEFT JOIN jobs j ON j.job_key = sp.job_key
-LEFT JOIN provenance p ON p.job_key = sp.job_key;
+LEFT JOIN provenance p ON p.job_id = j.job_id;
 )sql";
 
 constexpr std::array<Migration, 1> kMigrations = {{

@@ -257,8 +257,10 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
     store.save_study(study, plan.points, plan.points_hash, report.run_id);
   });
 
-  std::map<std::string, nlohmann::json> infos;
-  for (const std::string& name : kinds_.names()) infos[name] = engine_info(*kinds_.find(name));
+  std::map<std::string, std::shared_ptr<const EngineFacts>> facts;
+  for (const std::string& name : kinds_.names()) {
+    facts[name] = EngineFacts::from_info(engine_info(*kinds_.find(name)));
+  }
 
   std::atomic<std::size_t> next{0};
   std::atomic<std::uint64_t> done{0};
@@ -279,9 +281,10 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
     const JobKind& kind = kinds_.for_spec(spec);
     record.kind = kind.name;
     record.model_version = kind.model_version;
-    record.engine_info = infos[kind.name];
+    record.engine = facts.at(kind.name);
     const nlohmann::json normalized = kind.normalize(spec);
     record.spec = canonical_json(normalized);
+    record.spec_hash = Sha256::hex(record.spec);
     if (const auto a = normalized.find("analysis"); a != normalized.end() && a->is_string()) {
       record.analysis = a->get<std::string>();
     }
@@ -310,7 +313,7 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
     // Timing is provenance: keep it out of the physics JSON.
     if (auto summary = outcome.result.find("summary");
         summary != outcome.result.end() && summary->is_object()) {
-      record.solver_summary = *summary;
+      record.solver_summary = summary->dump();
       if (auto wall = summary->find("wall_s"); wall != summary->end()) {
         if (wall->is_number()) record.solver_wall_s = wall->get<double>();
         summary->erase(wall);

@@ -1,0 +1,31 @@
+#pragma once
+/// \file EngineFacts.hpp
+/// The build and library facts of a job kind, flattened once per sweep into the texts the
+/// provenance table stores (so the writer thread only binds strings).
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+namespace rotorsweep::sched {
+
+/// Provenance columns taken from a kind's info JSON.
+struct EngineFacts {
+  std::string version;
+  std::string git_commit;
+  std::optional<int> git_dirty;  ///< 1 modified tree, 0 clean, unset unknown
+  std::string compiler;
+  std::string cxx_flags;
+  std::string build_type;
+  std::string eigen_version;
+  std::string sundials_version;
+  std::string nlohmann_json_version;
+  std::string info_json;  ///< the whole info JSON as text
+
+  /// Flattens an info JSON {version, git_commit, git_dirty, compiler, cxx_flags, build_type,
+  /// libraries {eigen, sundials, nlohmann_json}}; missing members give "".
+  static std::shared_ptr<const EngineFacts> from_info(const nlohmann::json& info);
+};
+
+}  // namespace rotorsweep::sched
