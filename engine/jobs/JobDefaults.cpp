@@ -28,7 +28,7 @@ nlohmann::json make_defaults() {
              "tolerance": 1e-8, "max_iterations": 30},
     "excitation": {"pitch": []},
     "numerics": {"rtol": 1e-10, "atol": 1e-12, "integrator": "adams",
-                 "periodic_tolerance": 1e-8, "max_iterations": 25, "fd_eps": 1e-6,
+                 "periodic_tolerance": 1e-8, "max_iterations": 25, "fd_eps": 1e-5,
                  "transient_periods": 2, "output_points": 72, "harmonics": 8,
                  "stability_method": "auto", "threads": 0}
   })json");

@@ -59,7 +59,7 @@ struct NumericsSpec {
   bool bdf = false;  ///< CVODE BDF instead of Adams
   double periodic_tolerance = 1e-8;
   int max_iterations = 25;
-  double fd_eps = 1e-6;
+  double fd_eps = 1e-5;
   int transient_periods = 2;
   int output_points = 72;
   int harmonics = 8;

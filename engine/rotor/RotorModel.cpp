@@ -76,12 +76,6 @@ structure::PitchInput RotorModel::pitch_input(double psi_m) const {
   return p;
 }
 
-Eigen::Vector3d RotorModel::air_velocity(double r, double psi_m) const {
-  const double mu = config_.advance_ratio;
-  const double lam = inflow_.lambda(r, psi_m, inputs_.lambda_i);
-  return {mu * std::cos(psi_m), -mu * std::sin(psi_m), -lam};
-}
-
 void RotorModel::blade_equations(double psi_m, const DofVec& q, const DofVec& qd, DofMat& M,
                                  DofVec& f, std::vector<aero::SectionLoads>* loads,
                                  std::vector<structure::PointKinematics>* kin,
@@ -90,10 +84,14 @@ void RotorModel::blade_equations(double psi_m, const DofVec& q, const DofVec& qd
   blade_.structural(pose, q, qd, M, f);
   if (!config_.aerodynamics) return;
   structure::PointKinematics pk;
+  const double mu = config_.advance_ratio;
+  const double cpsi = std::cos(psi_m), spsi = std::sin(psi_m);
   for (std::size_t k = 0; k < stations_.size(); ++k) {
     const Station& st = stations_[k];
     blade_.point(st.r, 0.0, pose, pk);
-    const aero::SectionLoads L = section_.loads(pk, air_velocity(st.r, psi_m), st.lifting);
+    const Eigen::Vector3d air(mu * cpsi, -mu * spsi,
+                              -inflow_.lambda(st.r, psi_m, inputs_.lambda_i));
+    const aero::SectionLoads L = section_.loads(pk, air, st.lifting);
     f.noalias() += st.weight * (pk.J.transpose() * L.force);
     f.noalias() += (st.weight * L.moment) * pk.pitch_rate_dq.transpose();
     if (L.am_mass != 0.0) {

@@ -66,7 +66,6 @@ class RotorModel final : public OdeSystem {
                        std::vector<aero::SectionLoads>* loads,
                        std::vector<structure::PointKinematics>* kin,
                        Observed* obs = nullptr) const;
-  Eigen::Vector3d air_velocity(double r, double psi_m) const;
 
   RotorConfig config_;
   structure::RigidBlade blade_;
