@@ -7,6 +7,7 @@
 
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
+#include <time.h>
 
 #include <chrono>
 #include <cmath>
@@ -26,6 +27,12 @@ using rotorsweep::sched::ProgressMode;
 using rotorsweep::sched::Study;
 using rotorsweep::sched::Sweep;
 using rotorsweep::sched::SweepOptions;
+
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 std::filesystem::path temp_dir() {
   std::string pattern = (std::filesystem::temp_directory_path() / "rs_bench_XXXXXX").string();
@@ -88,16 +95,21 @@ void BM_SweepOverheadPerTrivialJob(benchmark::State& state) {
   const auto dir = temp_dir();
   int i = 0;
   double seconds = 0;
+  double cpu = 0;
   for (auto _ : state) {
     const std::string db = (dir / ("db" + std::to_string(i++) + ".sqlite")).string();
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = process_cpu_seconds();
     const auto report = Sweep(kinds, options(2)).run(study, db);
+    cpu += process_cpu_seconds() - cpu0;
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (report.computed_ok != static_cast<std::uint64_t>(n)) state.SkipWithError("jobs missing");
   }
   std::filesystem::remove_all(dir);
   state.SetItemsProcessed(state.iterations() * n);
   state.counters["us_per_job"] = 1e6 * seconds / static_cast<double>(state.iterations() * n);
+  // CPU microseconds of all threads per job: what the overhead costs regardless of other load.
+  state.counters["cpu_us_per_job"] = 1e6 * cpu / static_cast<double>(state.iterations() * n);
 }
 BENCHMARK(BM_SweepOverheadPerTrivialJob)->Arg(5000)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -1,6 +1,7 @@
 /// \file StoreWriter.cpp
 #include "scheduler/StoreWriter.hpp"
 
+#include <chrono>
 #include <stdexcept>
 #include <vector>
 
@@ -14,13 +15,15 @@ StoreWriter::StoreWriter(const std::string& path, bool force, std::size_t max_ba
 StoreWriter::~StoreWriter() { stop(); }
 
 void StoreWriter::submit(JobRecord record) {
+  bool was_empty = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stopping_) throw std::logic_error("StoreWriter::submit after stop");
+    was_empty = queue_.empty();
     queue_.emplace_back(std::move(record));
     ++submitted_;
   }
-  wake_.notify_one();
+  if (was_empty) wake_.notify_one();  // a non-empty queue is drained without being told
 }
 
 void StoreWriter::run_sync(std::function<void(Store&)> task) {
@@ -78,6 +81,11 @@ void StoreWriter::loop() {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return !queue_.empty() || stopping_; });
       if (queue_.empty()) return;  // stopping and drained
+      // Coalesce: give a trickle of records 1 ms to become a batch (one transaction, one
+      // wake-up) instead of a transaction each.
+      if (!stopping_ && queue_.size() < 64 && std::holds_alternative<JobRecord>(queue_.front())) {
+        wake_.wait_for(lock, std::chrono::milliseconds(1), [&] { return stopping_; });
+      }
       // Records are batched together; a task gets a transaction of its own.
       while (!queue_.empty() && batch.size() < max_batch_) {
         const bool is_task = std::holds_alternative<Task>(queue_.front());

@@ -345,8 +345,7 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
         ++failed;
       }
       if (!record.kind.empty()) writer.submit(std::move(record));
-      ++done;
-      changed.notify_all();
+      ++done;  // the progress loop polls; no wake-up per job
     }
     --running_workers;
     changed.notify_all();
