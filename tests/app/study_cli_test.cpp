@@ -191,5 +191,25 @@ TEST(StudyCli, OneAndTwoWorkersStoreIdenticalPhysicsWithTheEngine) {
   EXPECT_EQ(scalar(w.path("two.sqlite"), "SELECT max(omp_threads) FROM provenance"), "1");
 }
 
+TEST(StudyCli, EnginePhysicsFailureIsStoredAndTheRestCompletes) {
+  Workdir w;
+  const std::string base =
+      std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/soft_inplane_mu03.job.json";
+  if (!std::filesystem::exists(base)) GTEST_SKIP() << "no example job";
+  // CT = 0.045 (CT/sigma 0.64) is far past stall for this rotor: the trim cannot converge.
+  const std::string study = w.write("f.json", R"({"schema":"rotorsweep.study/1","name":"engfail",
+      "base":{"$ref":")" + base + R"(","trim":{"max_iterations":1}},
+      "axes":[{"path":"/condition/CT","values":[0.005,0.045]}],
+      "outputs":{"lag1_sigma":"/damping/modes/label=lag1/sigma"}})");
+  const std::string db = w.path("f.sqlite");
+  const auto r = w.run({"run", study, "--db", db, "--progress", "none"});
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, "point 1 (CT=0.045): failed: trim did not converge")) << r.out;
+  EXPECT_EQ(scalar(db, "SELECT status FROM study_engfail WHERE point_index = 0"), "ok");
+  EXPECT_NE(scalar(db, "SELECT lag1_sigma FROM study_engfail WHERE point_index = 0"), "");
+  EXPECT_TRUE(contains(scalar(db, "SELECT error FROM study_engfail WHERE point_index = 1"),
+                       "trim did not converge"));
+}
+
 }  // namespace
 }  // namespace rotorsweep::study_test
