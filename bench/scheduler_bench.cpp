@@ -111,7 +111,11 @@ void BM_SweepOverheadPerTrivialJob(benchmark::State& state) {
   // CPU microseconds of all threads per job: what the overhead costs regardless of other load.
   state.counters["cpu_us_per_job"] = 1e6 * cpu / static_cast<double>(state.iterations() * n);
 }
-BENCHMARK(BM_SweepOverheadPerTrivialJob)->Arg(5000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SweepOverheadPerTrivialJob)
+    ->Arg(500)
+    ->Arg(5000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 /// 24 CPU-bound jobs of 25 ms with 1 and with 2 workers.
 void BM_CpuBoundJobs(benchmark::State& state) {

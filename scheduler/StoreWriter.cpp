@@ -130,6 +130,7 @@ void StoreWriter::loop() {
           if (!std::holds_alternative<Task>(batch.front())) {
             std::lock_guard<std::mutex> lock(mutex_);
             if (!error_) error_ = e.what();
+            failed_ = true;
           }
         }
       }

@@ -4,6 +4,7 @@
 /// writes whatever is queued in one BEGIN IMMEDIATE transaction, commits, and repeats, so the
 /// batch size grows with the load and a finished job waits at most one transaction.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -56,6 +57,9 @@ class StoreWriter {
   /// The first write error, if any (the writer stops writing after one).
   std::optional<std::string> error() const;
 
+  /// True once a write failed (lock-free: workers ask before every job).
+  bool failed() const { return failed_.load(std::memory_order_relaxed); }
+
  private:
   struct Task {
     std::function<void(Store&)> fn;
@@ -78,6 +82,7 @@ class StoreWriter {
   std::uint64_t skipped_ = 0;
   std::uint64_t transactions_ = 0;
   std::optional<std::string> error_;
+  std::atomic<bool> failed_{false};
   bool stopping_ = false;
   std::thread thread_;
 };

@@ -326,7 +326,7 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
   };
 
   const auto worker = [&] {
-    while (!interrupt_requested() && !writer.error()) {
+    while (!interrupt_requested() && !writer.failed()) {
       const std::size_t i = next.fetch_add(1);
       if (i >= plan.to_run.size()) break;
       const PointKey& point = plan.to_run[i];
