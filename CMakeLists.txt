@@ -32,25 +32,22 @@ find_package(CLI11 REQUIRED)
 find_package(valijson REQUIRED)
 find_package(Threads REQUIRED)
 
-# Build facts recorded in every result's provenance.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE RS_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE RS_GIT_STATUS OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(RS_GIT_COMMIT STREQUAL "")
-  set(RS_GIT_COMMIT "unknown")
-endif()
-if(RS_GIT_STATUS STREQUAL "")
-  set(RS_GIT_DIRTY 0)
-else()
-  set(RS_GIT_DIRTY 1)
-endif()
+# Build facts recorded in every result's provenance. The git commit is refreshed at every
+# build (rs_git_info); the rest is fixed at configure time.
+add_custom_target(rs_git_info ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/rotorsweep/GitInfo.hpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/GitInfo.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/rotorsweep/GitInfo.hpp
+  COMMENT "git commit for provenance")
 string(TOUPPER "${CMAKE_BUILD_TYPE}" RS_BT_UPPER)
 set(RS_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${RS_BT_UPPER}}")
 configure_file(cmake/BuildInfo.hpp.in ${CMAKE_BINARY_DIR}/generated/rotorsweep/BuildInfo.hpp @ONLY)
 
 add_subdirectory(engine)
 add_subdirectory(scheduler)
+add_dependencies(rs_core rs_git_info)
+add_dependencies(rs_scheduler rs_git_info)
 add_subdirectory(app)
 
 if(ROTORSWEEP_TESTS)
