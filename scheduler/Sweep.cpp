@@ -284,7 +284,14 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
     record.engine = facts.at(kind.name);
     const nlohmann::json normalized = kind.normalize(spec);
     record.spec = canonical_json(normalized);
-    record.spec_hash = Sha256::hex(record.spec);
+    // One pass over the spec gives both hashes: sha256(spec) and sha256(spec "\n" model).
+    Sha256 hasher;
+    hasher.update(record.spec);
+    Sha256 spec_only = hasher;
+    record.spec_hash = Sha256::to_hex(spec_only.finish());
+    hasher.update("\n");
+    hasher.update(kind.model_version);
+    const std::string key_now = Sha256::to_hex(hasher.finish());
     if (const auto a = normalized.find("analysis"); a != normalized.end() && a->is_string()) {
       record.analysis = a->get<std::string>();
     }
@@ -301,7 +308,7 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       if (!outcome.threw || interrupt_requested()) break;  // only exceptions are retried
     }
-    if (job_key_of_canonical(record.spec, kind.model_version) != point.key) {
+    if (key_now != point.key) {
       outcome.status = "failed";
       outcome.error = "normalize() is not deterministic: the key changed between plan and run";
     }
