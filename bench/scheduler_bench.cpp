@@ -100,7 +100,7 @@ void BM_SweepOverheadPerTrivialJob(benchmark::State& state) {
     const std::string db = (dir / ("db" + std::to_string(i++) + ".sqlite")).string();
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = process_cpu_seconds();
-    const auto report = Sweep(kinds, options(2)).run(study, db);
+    const auto report = Sweep(kinds, options(static_cast<int>(state.range(1)))).run(study, db);
     cpu += process_cpu_seconds() - cpu0;
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (report.computed_ok != static_cast<std::uint64_t>(n)) state.SkipWithError("jobs missing");
@@ -112,8 +112,11 @@ void BM_SweepOverheadPerTrivialJob(benchmark::State& state) {
   state.counters["cpu_us_per_job"] = 1e6 * cpu / static_cast<double>(state.iterations() * n);
 }
 BENCHMARK(BM_SweepOverheadPerTrivialJob)
-    ->Arg(500)
-    ->Arg(5000)
+    ->ArgNames({"jobs", "workers"})
+    ->Args({500, 1})
+    ->Args({5000, 1})
+    ->Args({500, 2})
+    ->Args({5000, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
