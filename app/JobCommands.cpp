@@ -56,12 +56,12 @@ nlohmann::json info() {
                  {"inflow", {"constant", "uniform", "linear"}},
                  {"trim", {"fixed_controls", "wind_tunnel"}},
                  {"stability", {"floquet", "eigen"}}};
-  i["planned"] = {{"blade", {"elastic"}},
-                  {"aero", {"greenberg_finite_state", "theodorsen", "loewy", "leishman_beddoes",
-                            "onera"}},
-                  {"inflow", {"pitt_peters", "peters_he"}},
-                  {"trim", {"propulsive", "thrust_tpp", "min_root_flap_moment"}},
-                  {"analyses", {"flutter_boundary"}}};
+  i["planned"] = {
+      {"blade", {"elastic"}},
+      {"aero", {"greenberg_finite_state", "theodorsen", "loewy", "leishman_beddoes", "onera"}},
+      {"inflow", {"pitt_peters", "peters_he"}},
+      {"trim", {"propulsive", "thrust_tpp", "min_root_flap_moment"}},
+      {"analyses", {"flutter_boundary"}}};
   return i;
 }
 
@@ -74,9 +74,8 @@ void add_job_commands(CLI::App& cli, int& exit_code) {
   job->add_option("FILE", *job_file, "job file (rotorsweep.job/1)")->required();
   job->add_option("-j,--threads", *job_threads, "OpenMP threads inside the job")
       ->check(CLI::Range(1, 256));
-  job->callback([&exit_code, job_file, job_threads] {
-    exit_code = run_job_file(*job_file, *job_threads);
-  });
+  job->callback(
+      [&exit_code, job_file, job_threads] { exit_code = run_job_file(*job_file, *job_threads); });
 
   auto* val = cli.add_subcommand("validate", "check a job or a study against its schema");
   auto val_file = std::make_shared<std::string>();

@@ -8,24 +8,13 @@
 #include <map>
 
 #include "scheduler/CanonicalJson.hpp"
+#include "scheduler/JsonPointerToken.hpp"
 #include "scheduler/Sha256.hpp"
 
 namespace rotorsweep::sched {
 namespace {
 
-std::string escape(const std::string& token) {
-  std::string out;
-  for (char c : token) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out.push_back(c);
-    }
-  }
-  return out;
-}
+std::string escape(const std::string& token) { return escape_pointer_token(token); }
 
 void diff(const nlohmann::json& a, const nlohmann::json& b, const std::string& at,
           std::vector<SpecDifference>& out) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "scheduler/CanonicalJson.hpp"
+#include "scheduler/JsonPointerToken.hpp"
 #include "scheduler/Sha256.hpp"
 #include "scheduler/StudyValidation.hpp"
 
@@ -20,19 +21,7 @@ namespace {
   throw std::runtime_error(pointer + ": " + message);
 }
 
-std::string escape_token(const std::string& token) {
-  std::string out;
-  for (char c : token) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out.push_back(c);
-    }
-  }
-  return out;
-}
+std::string escape_token(const std::string& token) { return escape_pointer_token(token); }
 
 const std::set<std::string>& reserved_columns() {
   static const std::set<std::string> kReserved = {"point_index", "status",   "error",

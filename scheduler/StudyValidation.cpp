@@ -12,6 +12,7 @@
 #include <valijson/validator.hpp>
 #pragma GCC diagnostic pop
 
+#include "scheduler/JsonPointerToken.hpp"
 #include "scheduler/Study.hpp"
 #include "scheduler/StudySchemaText.hpp"
 
@@ -24,15 +25,7 @@ std::string context_to_pointer(const std::vector<std::string>& context) {
   for (const std::string& part : context) {
     if (part.size() < 2 || part.front() != '[' || part.back() != ']') continue;  // "<root>"
     out.push_back('/');
-    for (char c : part.substr(1, part.size() - 2)) {
-      if (c == '~') {
-        out += "~0";
-      } else if (c == '/') {
-        out += "~1";
-      } else {
-        out.push_back(c);
-      }
-    }
+    out += escape_pointer_token(part.substr(1, part.size() - 2));
   }
   return out.empty() ? "/" : out;
 }

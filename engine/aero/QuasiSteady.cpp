@@ -77,8 +77,8 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
     const double ma = qfac_ * std::numbers::pi * b;  // pi rho b^2 with rho = gamma / (a c)
     const double a_mid = out.normal.dot(k.accel_bias) + y_mid * k.pitch_accel_bias;
     const double lnc = ma * (ut * k.pitch_rate - a_mid);
-    const double mnc = -ma * (y_mid * a_mid + b * b / 8.0 * k.pitch_accel_bias +
-                              ut * d34 * k.pitch_rate);
+    const double mnc =
+        -ma * (y_mid * a_mid + b * b / 8.0 * k.pitch_accel_bias + ut * d34 * k.pitch_rate);
     fz += lnc;
     moment += mnc;
     out.am_mass = ma;

@@ -11,12 +11,12 @@ namespace rotorsweep {
 
 /// What a state is, so that analyses can label modes by participation.
 struct StateInfo {
-  std::string name;        ///< e.g. "blade0.flap", "blade0.flap_rate", "inflow.nu0"
-  std::string dof;         ///< displacement family for labelling: "flap", "lag", "torsion",
-                           ///< "inflow", "aero"; empty for none
-  bool is_rate = false;    ///< true for the velocity half of a second-order pair
-  int blade = -1;          ///< owning blade, -1 for rotor-level states (inflow)
-  double scale = 1.0;      ///< typical magnitude: finite-difference steps are eps * scale
+  std::string name;      ///< e.g. "blade0.flap", "blade0.flap_rate", "inflow.nu0"
+  std::string dof;       ///< displacement family for labelling: "flap", "lag", "torsion",
+                         ///< "inflow", "aero"; empty for none
+  bool is_rate = false;  ///< true for the velocity half of a second-order pair
+  int blade = -1;        ///< owning blade, -1 for rotor-level states (inflow)
+  double scale = 1.0;    ///< typical magnitude: finite-difference steps are eps * scale
 };
 
 /// A dynamic system in azimuth time psi = Omega t (rad). Implementations own immutable

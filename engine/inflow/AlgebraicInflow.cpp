@@ -6,7 +6,10 @@
 namespace rotorsweep::inflow {
 
 AlgebraicInflow::AlgebraicInflow(const InflowParams& params, double mu, double shaft_angle)
-    : params_(params), mu_(mu), shaft_angle_(shaft_angle), lambda_climb_(mu * std::tan(shaft_angle)) {}
+    : params_(params),
+      mu_(mu),
+      shaft_angle_(shaft_angle),
+      lambda_climb_(mu * std::tan(shaft_angle)) {}
 
 void AlgebraicInflow::gradients(double lambda_i, double& kx, double& ky) const {
   kx = ky = 0.0;
@@ -19,10 +22,18 @@ void AlgebraicInflow::gradients(double lambda_i, double& kx, double& ky) const {
       kx = s > 1e-12 ? (4.0 / 3.0) * (1.0 - std::cos(chi) - 1.8 * mu_ * mu_) / s : 0.0;
       ky = -2.0 * mu_;
       break;
-    case LinearModel::kColeman: kx = std::tan(0.5 * chi); break;
-    case LinearModel::kPittPeters: kx = (15.0 * std::numbers::pi / 23.0) * std::tan(0.5 * chi); break;
-    case LinearModel::kWhiteBlake: kx = std::sqrt(2.0) * s; break;
-    case LinearModel::kHowlett: kx = s * s; break;
+    case LinearModel::kColeman:
+      kx = std::tan(0.5 * chi);
+      break;
+    case LinearModel::kPittPeters:
+      kx = (15.0 * std::numbers::pi / 23.0) * std::tan(0.5 * chi);
+      break;
+    case LinearModel::kWhiteBlake:
+      kx = std::sqrt(2.0) * s;
+      break;
+    case LinearModel::kHowlett:
+      kx = s * s;
+      break;
   }
 }
 
@@ -31,8 +42,7 @@ double AlgebraicInflow::lambda(double r, double psi, double lambda_i) const {
   if (params_.kind == InflowKind::kUniform) return lambda_climb_ + lambda_i;
   double kx = 0.0, ky = 0.0;
   gradients(lambda_i, kx, ky);
-  return lambda_climb_ +
-         lambda_i * (1.0 + kx * r * std::cos(psi) + ky * r * std::sin(psi));
+  return lambda_climb_ + lambda_i * (1.0 + kx * r * std::cos(psi) + ky * r * std::sin(psi));
 }
 
 double AlgebraicInflow::momentum_lambda_i(double CT) const {

@@ -32,16 +32,15 @@ class Reader {
     if (!v.is_number()) throw SpecError(ptr, "expected a number, got " + type_name(v));
     const double x = v.get<double>();
     if (!std::isfinite(x) || (lo_open ? x <= lo : x < lo) || (hi_open ? x >= hi : x > hi)) {
-      throw SpecError(ptr, "expected a number in " + std::string(lo_open ? "(" : "[") +
-                               fmt(lo) + ", " + fmt(hi) + (hi_open ? ")" : "]") + ", got " +
-                               v.dump());
+      throw SpecError(ptr, "expected a number in " + std::string(lo_open ? "(" : "[") + fmt(lo) +
+                               ", " + fmt(hi) + (hi_open ? ")" : "]") + ", got " + v.dump());
     }
     return x;
   }
   int integer(const std::string& ptr, int lo, int hi) const {
     const json& v = node(ptr);
-    if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) ==
-                                                               v.get<double>())) {
+    if (!v.is_number_integer() &&
+        !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>())) {
       throw SpecError(ptr, "expected an integer, got " + v.dump());
     }
     const double x = v.get<double>();
@@ -84,10 +83,14 @@ void not_yet(const std::string& ptr, const std::string& what) {
 
 std::string to_string(Analysis analysis) {
   switch (analysis) {
-    case Analysis::kTrim: return "trim";
-    case Analysis::kResponse: return "response";
-    case Analysis::kDamping: return "damping";
-    case Analysis::kModes: return "modes";
+    case Analysis::kTrim:
+      return "trim";
+    case Analysis::kResponse:
+      return "response";
+    case Analysis::kDamping:
+      return "damping";
+    case Analysis::kModes:
+      return "modes";
   }
   return "?";
 }
@@ -171,8 +174,9 @@ JobSpec parse_job_spec(const json& raw) {
   // Inflow.
   const auto inflow =
       r.choice("/inflow/model", {"constant", "uniform", "linear", "pitt_peters", "peters_he"});
-  if (inflow == "pitt_peters" || inflow == "peters_he") not_yet("/inflow/model", inflow + " inflow");
-  s.inflow.kind = inflow == "constant" ? inflow::InflowKind::kConstant
+  if (inflow == "pitt_peters" || inflow == "peters_he")
+    not_yet("/inflow/model", inflow + " inflow");
+  s.inflow.kind = inflow == "constant"  ? inflow::InflowKind::kConstant
                   : inflow == "uniform" ? inflow::InflowKind::kUniform
                                         : inflow::InflowKind::kLinear;
   if (s.inflow.kind == inflow::InflowKind::kConstant)
@@ -212,9 +216,12 @@ JobSpec parse_job_spec(const json& raw) {
   auto& t = s.trim;
   const auto tt = r.choice("/trim/type", {"fixed_controls", "wind_tunnel", "propulsive",
                                           "thrust_tpp", "min_root_flap_moment"});
-  if (tt == "fixed_controls") t.type = TrimType::kFixedControls;
-  else if (tt == "wind_tunnel") t.type = TrimType::kWindTunnel;
-  else not_yet("/trim/type", "the " + tt + " trim");
+  if (tt == "fixed_controls")
+    t.type = TrimType::kFixedControls;
+  else if (tt == "wind_tunnel")
+    t.type = TrimType::kWindTunnel;
+  else
+    not_yet("/trim/type", "the " + tt + " trim");
   t.theta0 = deg(r.number("/trim/controls_deg/theta0", -40, 40));
   t.theta1c = deg(r.number("/trim/controls_deg/theta1c", -40, 40));
   t.theta1s = deg(r.number("/trim/controls_deg/theta1s", -40, 40));

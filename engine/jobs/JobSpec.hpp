@@ -19,10 +19,10 @@ enum class StabilityMethod { kAuto, kFloquet, kEigen };
 /// Rotor geometry and blade structure.
 struct RotorSpec {
   int blades = 4;
-  double solidity = 0.07;     ///< sigma = N c / (pi R)
-  double lock_number = 5.5;   ///< gamma = rho a c R^4 / I_beta
-  double root_cutout = 0.0;   ///< r where lift starts (fraction of R)
-  double tip_loss = 1.0;      ///< B: lift acts out to B, drag out to 1
+  double solidity = 0.07;    ///< sigma = N c / (pi R)
+  double lock_number = 5.5;  ///< gamma = rho a c R^4 / I_beta
+  double root_cutout = 0.0;  ///< r where lift starts (fraction of R)
+  double tip_loss = 1.0;     ///< B: lift acts out to B, drag out to 1
   structure::RigidBladeParams blade;
   aero::AirfoilParams airfoil;
 };

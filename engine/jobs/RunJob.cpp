@@ -1,5 +1,8 @@
 #include "engine/jobs/RunJob.hpp"
 
+#include <sundials/sundials_config.h>
+
+#include <Eigen/Core>
 #include <chrono>
 #include <cmath>
 
@@ -14,9 +17,6 @@
 #include "engine/jobs/SchemaValidator.hpp"
 #include "engine/rotor/RotorTrim.hpp"
 #include "rotorsweep/BuildInfo.hpp"
-
-#include <Eigen/Core>
-#include <sundials/sundials_config.h>
 
 namespace rotorsweep::jobs {
 
@@ -78,33 +78,32 @@ json modes_json(const FloquetResult& r) {
 json trim_json(const JobSpec& s, const rotor::TrimSolution& t, const rotor::RotorModel& model) {
   const auto& p = t.performance;
   const double lam_c = s.condition.advance_ratio * std::tan(s.condition.shaft_angle);
-  const double lambda_mean = s.inflow.kind == inflow::InflowKind::kConstant
-                                 ? s.inflow.lambda
-                                 : lam_c + t.inputs.lambda_i;
+  const double lambda_mean =
+      s.inflow.kind == inflow::InflowKind::kConstant ? s.inflow.lambda : lam_c + t.inputs.lambda_i;
   (void)model;
-  return {{"converged", t.converged},
-          {"controls_deg",
-           {{"theta0", to_deg(t.inputs.theta0)},
-            {"theta1c", to_deg(t.inputs.theta1c)},
-            {"theta1s", to_deg(t.inputs.theta1s)}}},
-          {"shaft_deg", {{"alpha_s", to_deg(s.condition.shaft_angle)}, {"phi_s", 0.0}}},
-          {"CT", p.CT},
-          {"CT_sigma", p.CT / s.rotor.solidity},
-          {"CP", p.CQ},
-          {"CH", p.CH},
-          {"CY", p.CY},
-          {"flapping_deg",
-           {{"beta0", to_deg(p.beta0)}, {"beta1c", to_deg(p.beta1c)}, {"beta1s", to_deg(p.beta1s)}}},
-          {"lag_deg",
-           {{"zeta0", to_deg(p.zeta0)}, {"zeta1c", to_deg(p.zeta1c)}, {"zeta1s", to_deg(p.zeta1s)}}},
-          {"lambda_mean", lambda_mean},
-          {"lambda_i", t.inputs.lambda_i},
-          {"residual", t.summary.residual_norm},
-          {"periodicity_defect", t.periodicity_defect}};
+  return {
+      {"converged", t.converged},
+      {"controls_deg",
+       {{"theta0", to_deg(t.inputs.theta0)},
+        {"theta1c", to_deg(t.inputs.theta1c)},
+        {"theta1s", to_deg(t.inputs.theta1s)}}},
+      {"shaft_deg", {{"alpha_s", to_deg(s.condition.shaft_angle)}, {"phi_s", 0.0}}},
+      {"CT", p.CT},
+      {"CT_sigma", p.CT / s.rotor.solidity},
+      {"CP", p.CQ},
+      {"CH", p.CH},
+      {"CY", p.CY},
+      {"flapping_deg",
+       {{"beta0", to_deg(p.beta0)}, {"beta1c", to_deg(p.beta1c)}, {"beta1s", to_deg(p.beta1s)}}},
+      {"lag_deg",
+       {{"zeta0", to_deg(p.zeta0)}, {"zeta1c", to_deg(p.zeta1c)}, {"zeta1s", to_deg(p.zeta1s)}}},
+      {"lambda_mean", lambda_mean},
+      {"lambda_i", t.inputs.lambda_i},
+      {"residual", t.summary.residual_norm},
+      {"periodicity_defect", t.periodicity_defect}};
 }
 
-json response_json(const JobSpec& s, const rotor::TrimSolution& t,
-                   const rotor::RotorModel& model) {
+json response_json(const JobSpec& s, const rotor::TrimSolution& t, const rotor::RotorModel& model) {
   const auto& S = t.samples;
   const int K = static_cast<int>(S.psi.size());
   const int H = s.numerics.harmonics;
@@ -311,8 +310,7 @@ nlohmann::json engine_info() {
           {"compiler", build::kCompiler},
           {"cxx_flags", build::kCxxFlags},
           {"build_type", build::kBuildType},
-          {"libraries",
-           {{"eigen", eigen}, {"sundials", SUNDIALS_VERSION}, {"nlohmann_json", nl}}}};
+          {"libraries", {{"eigen", eigen}, {"sundials", SUNDIALS_VERSION}, {"nlohmann_json", nl}}}};
 }
 
 }  // namespace rotorsweep::jobs

@@ -15,20 +15,20 @@ namespace rotorsweep::rotor {
 /// Samples psi_k = 2 pi k / K, k = 0..K-1, of a periodic solution (K a multiple of the
 /// number of blades, so that every blade's azimuth is a sample).
 struct PeriodicSamples {
-  std::vector<double> psi;               ///< rad
-  std::vector<Eigen::VectorXd> x;        ///< states
-  std::vector<BladeLoads> loads;         ///< reference blade's loads on the hub
-  Eigen::VectorXd end_state;             ///< x(2 pi) (equals x(0) when periodic)
+  std::vector<double> psi;         ///< rad
+  std::vector<Eigen::VectorXd> x;  ///< states
+  std::vector<BladeLoads> loads;   ///< reference blade's loads on the hub
+  Eigen::VectorXd end_state;       ///< x(2 pi) (equals x(0) when periodic)
 };
 
 /// Rotor coefficients and first harmonics (fixed-frame means over the revolution).
 struct RotorPerformance {
-  double CT = 0.0;      ///< thrust coefficient (along the shaft, up)
-  double CH = 0.0;      ///< H force (in the hub plane, aft)
-  double CY = 0.0;      ///< side force (toward the advancing side)
-  double CMx = 0.0;     ///< rolling moment about x (aft), right-hand: advancing side up
-  double CMy = 0.0;     ///< pitching moment about y (starboard), right-hand: positive nose up
-  double CQ = 0.0;      ///< shaft torque required (= CP with Omega = 1)
+  double CT = 0.0;   ///< thrust coefficient (along the shaft, up)
+  double CH = 0.0;   ///< H force (in the hub plane, aft)
+  double CY = 0.0;   ///< side force (toward the advancing side)
+  double CMx = 0.0;  ///< rolling moment about x (aft), right-hand: advancing side up
+  double CMy = 0.0;  ///< pitching moment about y (starboard), right-hand: positive nose up
+  double CQ = 0.0;   ///< shaft torque required (= CP with Omega = 1)
   double beta0 = 0.0, beta1c = 0.0, beta1s = 0.0;  ///< flapping harmonics, rad
   double zeta0 = 0.0, zeta1c = 0.0, zeta1s = 0.0;  ///< lag harmonics, rad
 };

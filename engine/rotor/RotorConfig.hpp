@@ -19,11 +19,11 @@ struct PitchExcitation {
 
 /// Everything that defines the equations of motion (never changes during an analysis).
 struct RotorConfig {
-  int blades = 4;             ///< N
-  double solidity = 0.07;     ///< sigma
-  double lock_number = 5.5;   ///< gamma
-  double root_cutout = 0.0;   ///< lift starts at max(root_cutout, hinge_offset)
-  double tip_loss = 1.0;      ///< B: lift out to B, drag out to the tip
+  int blades = 4;            ///< N
+  double solidity = 0.07;    ///< sigma
+  double lock_number = 5.5;  ///< gamma
+  double root_cutout = 0.0;  ///< lift starts at max(root_cutout, hinge_offset)
+  double tip_loss = 1.0;     ///< B: lift out to B, drag out to the tip
   structure::RigidBladeParams blade;
   aero::AirfoilParams airfoil;
   aero::AeroOptions aero;
@@ -31,7 +31,7 @@ struct RotorConfig {
   double advance_ratio = 0.0;  ///< mu
   double shaft_angle = 0.0;    ///< alpha_s, rad, positive forward
   std::vector<PitchExcitation> excitation;
-  bool aerodynamics = true;    ///< false: in vacuo (rotating natural modes)
+  bool aerodynamics = true;  ///< false: in vacuo (rotating natural modes)
   /// Blades carried in the state vector. 1: the reference blade (all blades alike in a
   /// periodic steady state with algebraic inflow); N: every blade, for multi-blade
   /// analyses and dynamic inflow shared by the blades.

@@ -106,8 +106,8 @@ void RotorModel::blade_equations(double psi_m, const DofVec& q, const DofVec& qd
     if (obs) {
       // Steady parts only: the apparent-mass acceleration terms average out over a period.
       obs->Fz += st.weight * L.force.z();
-      obs->Mz += st.weight * (pk.p.x() * L.force.y() - pk.p.y() * L.force.x() +
-                              L.moment * pk.frame(2, 0));
+      obs->Mz +=
+          st.weight * (pk.p.x() * L.force.y() - pk.p.y() * L.force.x() + L.moment * pk.frame(2, 0));
     }
   }
 }

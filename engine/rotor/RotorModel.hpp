@@ -64,8 +64,7 @@ class RotorModel final : public OdeSystem {
   void blade_equations(double psi_m, const structure::DofVec& q, const structure::DofVec& qd,
                        structure::DofMat& M, structure::DofVec& f,
                        std::vector<aero::SectionLoads>* loads,
-                       std::vector<structure::PointKinematics>* kin,
-                       Observed* obs = nullptr) const;
+                       std::vector<structure::PointKinematics>* kin, Observed* obs = nullptr) const;
 
   RotorConfig config_;
   structure::RigidBlade blade_;

@@ -125,8 +125,8 @@ TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const Rot
     in.lambda_i = model.inflow().momentum_lambda_i(ct);
   }
   if (problem.wind_tunnel && guess.theta0 == 0.0) {
-    const double lam = cfg.inflow.kind == inflow::InflowKind::kConstant ? cfg.inflow.lambda
-                                                                         : lam_c + in.lambda_i;
+    const double lam =
+        cfg.inflow.kind == inflow::InflowKind::kConstant ? cfg.inflow.lambda : lam_c + in.lambda_i;
     in.theta0 = 3.0 * (2.0 * problem.CT_target / sa + 0.5 * lam) / (1.0 + 1.5 * mu * mu);
   }
   model.set_inputs(in);
@@ -246,8 +246,8 @@ TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const Rot
       sol.performance.beta1s = m.beta1s;
     }
   }
-  sol.periodicity_defect = model.period() == 0.0 ? 0.0
-                                                 : (sol.samples.end_state - sol.x0).cwiseAbs().maxCoeff();
+  sol.periodicity_defect =
+      model.period() == 0.0 ? 0.0 : (sol.samples.end_state - sol.x0).cwiseAbs().maxCoeff();
   sol.converged = ks.termination == "ok";
   sol.summary = ks;
   sol.summary.rhs_evaluations = model.rhs_count() - rhs_start;

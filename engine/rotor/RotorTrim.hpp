@@ -29,18 +29,18 @@ struct TrimProblem {
 
 struct TrimOptions {
   IntegratorOptions integ;
-  double tolerance = 1e-8;     ///< residual max-norm (rad, rad per rev, CT)
+  double tolerance = 1e-8;  ///< residual max-norm (rad, rad per rev, CT)
   int max_iterations = 30;
-  int transient_periods = 2;   ///< revolutions integrated from the guess before Newton
-  int samples = 72;            ///< azimuth samples per rev for loads and harmonics
+  int transient_periods = 2;  ///< revolutions integrated from the guess before Newton
+  int samples = 72;           ///< azimuth samples per rev for loads and harmonics
   double fd_eps = 1e-6;
 };
 
 struct TrimSolution {
   bool converged = false;
-  RotorInputs inputs;          ///< trimmed controls and inflow
-  Eigen::VectorXd x0;          ///< periodic state at psi = 0 (or equilibrium)
-  PeriodicSamples samples;     ///< the periodic solution over one revolution
+  RotorInputs inputs;       ///< trimmed controls and inflow
+  Eigen::VectorXd x0;       ///< periodic state at psi = 0 (or equilibrium)
+  PeriodicSamples samples;  ///< the periodic solution over one revolution
   RotorPerformance performance;
   double periodicity_defect = 0.0;
   Summary summary;

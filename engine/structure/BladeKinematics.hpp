@@ -50,16 +50,16 @@ struct BladePose {
 
 /// Motion of one point fixed in a blade section.
 struct PointKinematics {
-  Vec3 p = Vec3::Zero();           ///< position, rotating hub frame, over R
-  Vec3 v = Vec3::Zero();           ///< velocity relative to the rotating frame
-  Vec3 accel_bias = Vec3::Zero();  ///< relative acceleration at q'' = 0
-  Jac3 J;                          ///< dp/dq (= dv/dq')
-  Mat3 frame = Mat3::Identity();   ///< flap-lag frame (before pitch), columns x, y, z
-  Mat3 section = Mat3::Identity(); ///< section frame: span x_s, chord (to LE) y_s, normal z_s
-  double pitch = 0.0;              ///< local pitch (root pitch + twist r), rad
-  double pitch_rate = 0.0;         ///< q_theta: nose-up rotation rate about the span axis
-  DofRow pitch_rate_dq;            ///< d q_theta / d q'
-  double pitch_accel_bias = 0.0;   ///< q_theta' at q'' = 0
+  Vec3 p = Vec3::Zero();            ///< position, rotating hub frame, over R
+  Vec3 v = Vec3::Zero();            ///< velocity relative to the rotating frame
+  Vec3 accel_bias = Vec3::Zero();   ///< relative acceleration at q'' = 0
+  Jac3 J;                           ///< dp/dq (= dv/dq')
+  Mat3 frame = Mat3::Identity();    ///< flap-lag frame (before pitch), columns x, y, z
+  Mat3 section = Mat3::Identity();  ///< section frame: span x_s, chord (to LE) y_s, normal z_s
+  double pitch = 0.0;               ///< local pitch (root pitch + twist r), rad
+  double pitch_rate = 0.0;          ///< q_theta: nose-up rotation rate about the span axis
+  DofRow pitch_rate_dq;             ///< d q_theta / d q'
+  double pitch_accel_bias = 0.0;    ///< q_theta' at q'' = 0
 };
 
 }  // namespace rotorsweep::structure

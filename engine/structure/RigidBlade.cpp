@@ -11,12 +11,6 @@ namespace {
 
 const Vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
 
-Mat3 rot_x(double t) {
-  const double c = std::cos(t), s = std::sin(t);
-  Mat3 m;
-  m << 1, 0, 0, 0, c, -s, 0, s, c;
-  return m;
-}
 Mat3 rot_y(double t) {
   const double c = std::cos(t), s = std::sin(t);
   Mat3 m;
@@ -150,8 +144,8 @@ BladeAngles RigidBlade::angles(const DofVec& q, const DofVec& qd, const PitchInp
   const double phi = index_[2] >= 0 ? q(index_[2]) : 0.0;
   const double phid = index_[2] >= 0 ? qd(index_[2]) : 0.0;
   ang.a(2) = pitch.theta + phi - params_.pitch_flap * ang.a(0) - params_.pitch_lag * ang.a(1);
-  ang.rate(2) = pitch.theta_dot + phid - params_.pitch_flap * ang.rate(0) -
-                params_.pitch_lag * ang.rate(1);
+  ang.rate(2) =
+      pitch.theta_dot + phid - params_.pitch_flap * ang.rate(0) - params_.pitch_lag * ang.rate(1);
   ang.accel_bias = Vec3(0.0, 0.0, pitch.theta_ddot);
   return ang;
 }
@@ -177,9 +171,9 @@ void RigidBlade::exact_point(const BladePose& pose, double s, double y, double c
   // X = Rx(theta + twist) from the angle-addition formulas (no trigonometry per point).
   const double c = pose.cos_pitch * cos_twist - pose.sin_pitch * sin_twist;
   const double sn = pose.sin_pitch * cos_twist + pose.cos_pitch * sin_twist;
-  const Vec3 u0(s, c * y, sn * y);    // X rho, rho = (s, y, 0)
-  const Vec3 u1(0.0, -sn * y, c * y);  // X Sx rho
-  const Vec3 u2(0.0, -c * y, -sn * y); // X Sx^2 rho
+  const Vec3 u0(s, c * y, sn * y);      // X rho, rho = (s, y, 0)
+  const Vec3 u1(0.0, -sn * y, c * y);   // X Sx rho
+  const Vec3 u2(0.0, -c * y, -sn * y);  // X Sx^2 rho
   Mat3 X;
   X << 1, 0, 0, 0, c, -sn, 0, sn, c;
   section.noalias() = pose.BZ * X;

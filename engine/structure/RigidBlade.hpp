@@ -78,13 +78,13 @@ class RigidBlade {
 
  private:
   struct MassPoint {
-    double s, y, m;             ///< span from hinge, chord offset, mass
+    double s, y, m;               ///< span from hinge, chord offset, mass
     double cos_twist, sin_twist;  ///< of the local twist angle
   };
   /// Position, dp/da (columns), second-derivative contraction with the angle rates, and the
   /// section frame of the point at span s (from the hinge), chord offset y.
-  void exact_point(const BladePose& pose, double s, double y, double cos_twist,
-                   double sin_twist, Vec3& p, Mat3& Pa, Vec3& hess_rate, Mat3& section) const;
+  void exact_point(const BladePose& pose, double s, double y, double cos_twist, double sin_twist,
+                   Vec3& p, Mat3& Pa, Vec3& hess_rate, Mat3& section) const;
   Vec3 spring_force(const Vec3& a) const;  ///< -dV/da in angle space
 
   RigidBladeParams params_;

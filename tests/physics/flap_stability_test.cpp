@@ -85,8 +85,7 @@ TEST(ForwardFlightFlap, FloquetMatchesIndependentIntegration) {
     spec["numerics"]["stability_method"] = "floquet";
     const auto r = run_ok(spec);
     // Liouville: det Phi = exp(integral of trace A) = exp(-gamma pi / 4) for every mu.
-    EXPECT_NEAR(r.at("damping").at("determinant").get<double>(), std::exp(-gamma * kPi / 4.0),
-                1e-9)
+    EXPECT_NEAR(r.at("damping").at("determinant").get<double>(), std::exp(-gamma * kPi / 4.0), 1e-9)
         << "mu=" << mu;
     EXPECT_NEAR(det, std::exp(-gamma * kPi / 4.0), 1e-9);
     // Exponents: expand the engine's modes (a complex pair is reported once) and compare

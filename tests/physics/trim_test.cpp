@@ -76,7 +76,8 @@ TEST(WindTunnelTrim, MatchesClassicalFirstHarmonicTrimAtMu01) {
   const double th1c = (4.0 / 3.0) * mu * b0 / (1.0 + mu * mu / 2.0);
 
   const auto& h = r.at("response").at("harmonics").at("flap_deg");
-  const double beta2 = std::hypot(h.at("cos")[1].get<double>(), h.at("sin")[1].get<double>()) * kDeg;
+  const double beta2 =
+      std::hypot(h.at("cos")[1].get<double>(), h.at("sin")[1].get<double>()) * kDeg;
   ASSERT_GT(beta2, 0.0);
   const double tol = 2.0 * mu * beta2;
   EXPECT_LT(tol, 2e-4) << "truncation bound unexpectedly large";
