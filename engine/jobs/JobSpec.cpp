@@ -101,7 +101,7 @@ JobSpec parse_job_spec(const json& raw) {
   const Reader r(j);
   JobSpec s;
 
-  if (r.choice("/schema", {"rotorsweep.job/1"}).empty()) throw SpecError("/schema", "?");
+  r.choice("/schema", {"rotorsweep.job/1"});
   const auto analysis =
       r.choice("/analysis", {"trim", "response", "damping", "modes", "flutter_boundary"});
   if (analysis == "trim") s.analysis = Analysis::kTrim;

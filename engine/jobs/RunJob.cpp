@@ -75,12 +75,11 @@ json modes_json(const FloquetResult& r) {
   return modes;
 }
 
-json trim_json(const JobSpec& s, const rotor::TrimSolution& t, const rotor::RotorModel& model) {
+json trim_json(const JobSpec& s, const rotor::TrimSolution& t) {
   const auto& p = t.performance;
   const double lam_c = s.condition.advance_ratio * std::tan(s.condition.shaft_angle);
   const double lambda_mean =
       s.inflow.kind == inflow::InflowKind::kConstant ? s.inflow.lambda : lam_c + t.inputs.lambda_i;
-  (void)model;
   return {
       {"converged", t.converged},
       {"controls_deg",
@@ -220,7 +219,7 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
   topt.fd_eps = s.numerics.fd_eps;
   const rotor::TrimSolution trim = rotor::trim_rotor(model, problem, guess, topt);
   summary = trim.summary;
-  out["trim"] = trim_json(s, trim, model);
+  out["trim"] = trim_json(s, trim);
   if (!trim.converged) {
     throw PhysicsError("trim did not converge: " + trim.summary.termination + " (" +
                        trim.summary.message + "), residual " +
@@ -270,7 +269,9 @@ nlohmann::json normalize_job(const nlohmann::json& spec) {
 
 nlohmann::json run_job(const nlohmann::json& spec, const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  validate_job(spec);
+  // Schema and semantic checks once; spring sizing errors surface from the model's
+  // constructor as SpecError and are rethrown below, not stored as physics failures.
+  validate_against_schema(spec, SchemaKind::kJob);
   const JobSpec s = parse_job_spec(spec);
   json result = {{"schema", "rotorsweep.result/1"},
                  {"analysis", spec.at("analysis")},

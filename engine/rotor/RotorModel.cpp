@@ -113,6 +113,22 @@ void RotorModel::blade_equations(double psi_m, const DofVec& q, const DofVec& qd
 }
 
 int RotorModel::rhs(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
+  return evaluate(psi, x, xdot, nullptr);
+}
+
+int RotorModel::rhs_observed(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot,
+                             Observed& obs) {
+  obs = Observed{};
+  const int rc = evaluate(psi, x, xdot, &obs);
+  const int ib = blade_.dof_index("flap");
+  obs.beta = ib >= 0 ? x(ib) : config_.blade.precone;
+  obs.beta_cos = obs.beta * std::cos(psi);
+  obs.beta_sin = obs.beta * std::sin(psi);
+  return rc;
+}
+
+int RotorModel::evaluate(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot,
+                         Observed* obs) {
   ++rhs_count_;
   DofMat M(ndof_, ndof_);
   DofVec f(ndof_);
@@ -121,42 +137,12 @@ int RotorModel::rhs(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot)
     const DofVec q = x.segment(off, ndof_);
     const DofVec qd = x.segment(off + ndof_, ndof_);
     const double psi_m = psi + units::kTwoPi * m / config_.blades;
-    blade_equations(psi_m, q, qd, M, f, nullptr, nullptr);
+    blade_equations(psi_m, q, qd, M, f, nullptr, nullptr, m == 0 ? obs : nullptr);
     const DofVec qdd = M.llt().solve(f);
     if (!qdd.allFinite()) return 1;  // recoverable: the integrator retries a smaller step
     xdot.segment(off, ndof_) = qd;
     xdot.segment(off + ndof_, ndof_) = qdd;
   }
-  return 0;
-}
-
-int RotorModel::rhs_observed(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot,
-                             Observed& obs) {
-  ++rhs_count_;
-  obs = Observed{};
-  DofMat M(ndof_, ndof_);
-  DofVec f(ndof_);
-  const DofVec q = x.segment(0, ndof_);
-  const DofVec qd = x.segment(ndof_, ndof_);
-  blade_equations(psi, q, qd, M, f, nullptr, nullptr, &obs);
-  const DofVec qdd = M.llt().solve(f);
-  if (!qdd.allFinite()) return 1;
-  xdot.segment(0, ndof_) = qd;
-  xdot.segment(ndof_, ndof_) = qdd;
-  for (int m = 1; m < config_.simulated_blades; ++m) {
-    const int off = blade_offset(m);
-    const DofVec qm = x.segment(off, ndof_);
-    const DofVec qdm = x.segment(off + ndof_, ndof_);
-    blade_equations(psi + units::kTwoPi * m / config_.blades, qm, qdm, M, f, nullptr, nullptr);
-    const DofVec qddm = M.llt().solve(f);
-    if (!qddm.allFinite()) return 1;
-    xdot.segment(off, ndof_) = qdm;
-    xdot.segment(off + ndof_, ndof_) = qddm;
-  }
-  const int ib = blade_.dof_index("flap");
-  obs.beta = ib >= 0 ? x(ib) : config_.blade.precone;
-  obs.beta_cos = obs.beta * std::cos(psi);
-  obs.beta_sin = obs.beta * std::sin(psi);
   return 0;
 }
 

@@ -55,6 +55,8 @@ class RotorModel final : public OdeSystem {
   double coefficient_factor() const;
 
  private:
+  /// rhs() of every simulated blade; fills `obs` (reference blade) when non-null.
+  int evaluate(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot, Observed* obs);
   struct Station {
     double r, weight;
     bool lifting;
