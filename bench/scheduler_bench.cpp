@@ -16,6 +16,7 @@
 #include <fstream>
 #include <string>
 
+#include "bench/BenchUtil.hpp"
 #include "scheduler/JobKindRegistry.hpp"
 #include "scheduler/Sweep.hpp"
 
@@ -28,17 +29,8 @@ using rotorsweep::sched::Study;
 using rotorsweep::sched::Sweep;
 using rotorsweep::sched::SweepOptions;
 
-double process_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-std::filesystem::path temp_dir() {
-  std::string pattern = (std::filesystem::temp_directory_path() / "rs_bench_XXXXXX").string();
-  if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-  return pattern;
-}
+using rotorsweep::bench::process_cpu_seconds;
+using rotorsweep::bench::temp_dir;
 
 /// "bench.trivial/1": returns a small result at once. "bench.burn/1": spins the CPU for
 /// burn_ms milliseconds of thread CPU time.

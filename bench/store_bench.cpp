@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "bench/BenchUtil.hpp"
 #include "scheduler/JobKey.hpp"
 #include "scheduler/Sha256.hpp"
 #include "scheduler/Store.hpp"
@@ -20,17 +21,8 @@ using rotorsweep::sched::JobRecord;
 using rotorsweep::sched::Store;
 using rotorsweep::sched::StoreWriter;
 
-double process_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-std::filesystem::path temp_dir() {
-  std::string pattern = (std::filesystem::temp_directory_path() / "rs_bench_XXXXXX").string();
-  if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-  return pattern;
-}
+using rotorsweep::bench::process_cpu_seconds;
+using rotorsweep::bench::temp_dir;
 
 /// A record shaped like a damping result of the engine (about 1.5 kB of result JSON).
 JobRecord make_record(std::int64_t i) {

@@ -13,8 +13,10 @@
 #include <string>
 #include <thread>
 
+#include "scheduler/Database.hpp"
 #include "scheduler/JobKindRegistry.hpp"
 #include "scheduler/Study.hpp"
+#include "scheduler/Sweep.hpp"
 
 namespace rotorsweep::sched::testing {
 
@@ -98,5 +100,29 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+/// Sweep options for tests: `workers` workers on 2 cores, no progress output.
+inline SweepOptions quiet(int workers = 2) {
+  SweepOptions o;
+  o.workers = workers;
+  o.cores = 2;
+  o.progress = ProgressMode::none;
+  return o;
+}
+
+/// First column of the first row of a read-only query, as an integer.
+inline std::int64_t query_int(const std::string& db, const std::string& sql) {
+  Database d(db, Database::Mode::read_only);
+  Statement st = d.prepare(sql);
+  st.step();
+  return st.column_int(0);
+}
+
+/// First column of the first row of a read-only query as text, "<no row>" when empty.
+inline std::string query_text(const std::string& db, const std::string& sql) {
+  Database d(db, Database::Mode::read_only);
+  Statement st = d.prepare(sql);
+  return st.step() ? st.column_text(0) : "<no row>";
+}
 
 }  // namespace rotorsweep::sched::testing

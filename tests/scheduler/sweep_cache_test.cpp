@@ -15,22 +15,9 @@ namespace {
 using testing::Counters;
 using testing::echo_registry;
 using testing::echo_study;
+using testing::query_int;
+using testing::quiet;
 using testing::TempDir;
-
-SweepOptions quiet(int workers = 2) {
-  SweepOptions o;
-  o.workers = workers;
-  o.cores = 2;
-  o.progress = ProgressMode::none;
-  return o;
-}
-
-std::int64_t count(const std::string& db, const std::string& sql) {
-  Database d(db, Database::Mode::read_only);
-  Statement st = d.prepare(sql);
-  st.step();
-  return st.column_int(0);
-}
 
 TEST(SweepCache, ReRunComputesNothing) {
   TempDir dir;
@@ -46,8 +33,8 @@ TEST(SweepCache, ReRunComputesNothing) {
   EXPECT_EQ(second.plan.cached_ok, 6u);
   EXPECT_EQ(second.computed_ok, 0u);
   EXPECT_EQ(counters->runs, 6);
-  EXPECT_EQ(count(dir.file("db.sqlite"), "SELECT count(*) FROM runs"), 2);
-  EXPECT_EQ(count(dir.file("db.sqlite"), "SELECT count(*) FROM results"), 6);
+  EXPECT_EQ(query_int(dir.file("db.sqlite"), "SELECT count(*) FROM runs"), 2);
+  EXPECT_EQ(query_int(dir.file("db.sqlite"), "SELECT count(*) FROM results"), 6);
 }
 
 TEST(SweepCache, GrownStudyComputesOnlyNewPoints) {
@@ -66,8 +53,9 @@ TEST(SweepCache, GrownStudyComputesOnlyNewPoints) {
   EXPECT_EQ(grown.plan.new_jobs, 2u);
   EXPECT_EQ(counters->runs, 5);
   // The study's points were rewritten: 5 points, indices 0..4, all ok.
-  EXPECT_EQ(count(dir.file("db.sqlite"), "SELECT count(*) FROM study_points"), 5);
-  EXPECT_EQ(count(dir.file("db.sqlite"), "SELECT count(*) FROM study_s WHERE status = 'ok'"), 5);
+  EXPECT_EQ(query_int(dir.file("db.sqlite"), "SELECT count(*) FROM study_points"), 5);
+  EXPECT_EQ(query_int(dir.file("db.sqlite"), "SELECT count(*) FROM study_s WHERE status = 'ok'"),
+            5);
 }
 
 TEST(SweepCache, ForceRecomputes) {
@@ -81,8 +69,8 @@ TEST(SweepCache, ForceRecomputes) {
   const SweepReport forced = Sweep(kinds, force).run(study, dir.file("db.sqlite"));
   EXPECT_EQ(forced.computed_ok, 3u);
   EXPECT_EQ(counters->runs, 6);
-  EXPECT_EQ(count(dir.file("db.sqlite"), "SELECT sum(attempts) FROM jobs"), 6);
-  EXPECT_EQ(count(dir.file("db.sqlite"), "SELECT count(*) FROM results"), 3);  // replaced
+  EXPECT_EQ(query_int(dir.file("db.sqlite"), "SELECT sum(attempts) FROM jobs"), 6);
+  EXPECT_EQ(query_int(dir.file("db.sqlite"), "SELECT count(*) FROM results"), 3);  // replaced
 }
 
 TEST(SweepCache, TwoStudiesSharingPointsShareResults) {
@@ -99,8 +87,8 @@ TEST(SweepCache, TwoStudiesSharingPointsShareResults) {
   EXPECT_EQ(b.plan.cached_ok, 3u);
   EXPECT_EQ(b.plan.new_jobs, 1u);
   EXPECT_EQ(counters->runs, 4);
-  EXPECT_EQ(count(dir.file("db.sqlite"), "SELECT count(*) FROM jobs"), 4);
-  EXPECT_EQ(count(dir.file("db.sqlite"), "SELECT count(*) FROM studies"), 2);
+  EXPECT_EQ(query_int(dir.file("db.sqlite"), "SELECT count(*) FROM jobs"), 4);
+  EXPECT_EQ(query_int(dir.file("db.sqlite"), "SELECT count(*) FROM studies"), 2);
 }
 
 TEST(SweepCache, DuplicatePointsRunOnce) {
@@ -147,8 +135,8 @@ TEST(SweepCache, InvalidPointWritesNothing) {
   Sweep(kinds, quiet())
       .run(echo_study("other", R"("axes":[{"path":"/x","values":[1]}])"), dir.file("db.sqlite"));
   EXPECT_THROW(Sweep(kinds, quiet()).run(study, dir.file("db.sqlite")), std::runtime_error);
-  EXPECT_EQ(count(dir.file("db.sqlite"), "SELECT count(*) FROM studies WHERE name = 's'"), 0);
-  EXPECT_EQ(count(dir.file("db.sqlite"), "SELECT count(*) FROM runs"), 1);
+  EXPECT_EQ(query_int(dir.file("db.sqlite"), "SELECT count(*) FROM studies WHERE name = 's'"), 0);
+  EXPECT_EQ(query_int(dir.file("db.sqlite"), "SELECT count(*) FROM runs"), 1);
 }
 
 TEST(SweepCache, UnknownJobKindIsInvalidInput) {

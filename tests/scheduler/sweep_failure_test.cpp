@@ -16,21 +16,9 @@ namespace {
 using testing::Counters;
 using testing::echo_registry;
 using testing::echo_study;
+using testing::query_text;
+using testing::quiet;
 using testing::TempDir;
-
-SweepOptions quiet(int workers = 2) {
-  SweepOptions o;
-  o.workers = workers;
-  o.cores = 2;
-  o.progress = ProgressMode::none;
-  return o;
-}
-
-std::string text(const std::string& db, const std::string& sql) {
-  Database d(db, Database::Mode::read_only);
-  Statement st = d.prepare(sql);
-  return st.step() ? st.column_text(0) : "<no row>";
-}
 
 TEST(SweepFailure, PhysicsFailureIsStoredAndTheRestCompletes) {
   TempDir dir;
@@ -44,9 +32,9 @@ TEST(SweepFailure, PhysicsFailureIsStoredAndTheRestCompletes) {
   ASSERT_EQ(r.failures.size(), 1u);
   EXPECT_EQ(r.failures[0].point, 1u);
   EXPECT_EQ(r.failures[0].error, "trim did not converge at x=-2");
-  EXPECT_EQ(text(dir.file("db.sqlite"), "SELECT error FROM study_s WHERE point_index = 1"),
+  EXPECT_EQ(query_text(dir.file("db.sqlite"), "SELECT error FROM study_s WHERE point_index = 1"),
             "trim did not converge at x=-2");
-  EXPECT_EQ(text(dir.file("db.sqlite"), "SELECT group_concat(status) FROM study_s"),
+  EXPECT_EQ(query_text(dir.file("db.sqlite"), "SELECT group_concat(status) FROM study_s"),
             "ok,failed,ok,ok");
   // A plain re-run keeps the failure (and still exits 1); --retry-failed runs it again.
   const SweepReport again = Sweep(kinds, quiet()).run(study, dir.file("db.sqlite"));
@@ -59,7 +47,8 @@ TEST(SweepFailure, PhysicsFailureIsStoredAndTheRestCompletes) {
   const SweepReport retried = Sweep(kinds, retry).run(study, dir.file("db.sqlite"));
   EXPECT_EQ(counters->runs, 5);
   EXPECT_EQ(retried.plan.to_run.size(), 1u);
-  EXPECT_EQ(text(dir.file("db.sqlite"), "SELECT attempts FROM jobs WHERE status = 'failed'"), "2");
+  EXPECT_EQ(query_text(dir.file("db.sqlite"), "SELECT attempts FROM jobs WHERE status = 'failed'"),
+            "2");
 }
 
 TEST(SweepFailure, ExceptionIsIsolatedAndRetried) {
@@ -76,11 +65,12 @@ TEST(SweepFailure, ExceptionIsIsolatedAndRetried) {
   ASSERT_EQ(r.failures.size(), 2u);
   EXPECT_EQ(r.failures[0].error, "kaboom at x=1");
   EXPECT_EQ(counters->runs, 2 + 2 * 3);  // two ok, two thrown three times each
-  EXPECT_EQ(text(dir.file("db.sqlite"), "SELECT max(attempts) FROM jobs"), "3");
-  EXPECT_EQ(text(dir.file("db.sqlite"),
+  EXPECT_EQ(query_text(dir.file("db.sqlite"), "SELECT max(attempts) FROM jobs"), "3");
+  EXPECT_EQ(
+      query_text(dir.file("db.sqlite"),
                  "SELECT json_extract(result, '$.error') FROM results JOIN jobs USING(job_key) "
                  "WHERE status = 'failed' ORDER BY error LIMIT 1"),
-            "kaboom at x=1");
+      "kaboom at x=1");
 }
 
 TEST(SweepFailure, TimeoutIsRecorded) {
@@ -94,7 +84,7 @@ TEST(SweepFailure, TimeoutIsRecorded) {
   EXPECT_EQ(r.exit_code(), 1);
   ASSERT_EQ(r.failures.size(), 1u);
   EXPECT_EQ(r.failures[0].status, "timeout");
-  EXPECT_EQ(text(dir.file("db.sqlite"), "SELECT status FROM study_s WHERE point_index = 1"),
+  EXPECT_EQ(query_text(dir.file("db.sqlite"), "SELECT status FROM study_s WHERE point_index = 1"),
             "timeout");
   o.retry_failed = true;
   o.timeout_s = 0;
@@ -118,8 +108,9 @@ TEST(SweepFailure, InterruptStopsDispatchKeepsCommittedResults) {
   EXPECT_EQ(r.exit_code(), 130);
   EXPECT_EQ(r.computed_ok, 4u);  // 0..3: the running job finished and was committed
   EXPECT_EQ(r.not_started, 6u);
-  EXPECT_EQ(text(dir.file("db.sqlite"), "SELECT count(*) FROM jobs WHERE status = 'ok'"), "4");
-  EXPECT_EQ(text(dir.file("db.sqlite"), "SELECT status || ' ' || exit_code FROM runs"),
+  EXPECT_EQ(query_text(dir.file("db.sqlite"), "SELECT count(*) FROM jobs WHERE status = 'ok'"),
+            "4");
+  EXPECT_EQ(query_text(dir.file("db.sqlite"), "SELECT status || ' ' || exit_code FROM runs"),
             "interrupted 130");
   clear_interrupt();
   JobKindRegistry plain = echo_registry(counters);
@@ -139,27 +130,32 @@ TEST(SweepProvenance, TimingIsProvenanceNotPhysics) {
   Sweep(kinds, o).run(echo_study("s", R"("axes":[{"path":"/x","values":[1]}])"),
                       dir.file("db.sqlite"));
   const std::string db = dir.file("db.sqlite");
-  EXPECT_EQ(text(db, "SELECT json_type(result, '$.summary.wall_s') IS NULL FROM results"), "1");
-  EXPECT_EQ(text(db, "SELECT json_extract(result, '$.summary.iterations') FROM results"), "3");
-  EXPECT_EQ(text(db, "SELECT json_type(solver_summary, '$.wall_s') FROM provenance"), "real");
+  EXPECT_EQ(query_text(db, "SELECT json_type(result, '$.summary.wall_s') IS NULL FROM results"),
+            "1");
+  EXPECT_EQ(query_text(db, "SELECT json_extract(result, '$.summary.iterations') FROM results"),
+            "3");
+  EXPECT_EQ(query_text(db, "SELECT json_type(solver_summary, '$.wall_s') FROM provenance"), "real");
   EXPECT_EQ(
-      text(db, "SELECT solver_wall_s = json_extract(solver_summary, '$.wall_s') FROM provenance"),
+      query_text(db,
+                 "SELECT solver_wall_s = json_extract(solver_summary, '$.wall_s') FROM provenance"),
       "1");
-  EXPECT_EQ(text(db, "SELECT sqlite_version FROM provenance"), sqlite3_libversion());
+  EXPECT_EQ(query_text(db, "SELECT sqlite_version FROM provenance"), sqlite3_libversion());
   EXPECT_EQ(
-      text(db,
-           "SELECT engine_version || '/' || model_version || '/' || eigen_version FROM provenance"),
+      query_text(
+          db,
+          "SELECT engine_version || '/' || model_version || '/' || eigen_version FROM provenance"),
       "test/m1/none");
-  EXPECT_EQ(text(db, "SELECT omp_threads * workers <= 2 FROM provenance"), "1");
-  EXPECT_EQ(text(db, "SELECT wall_s >= 0 AND cpu_s >= 0 FROM provenance"), "1");
-  EXPECT_NE(text(db, "SELECT git_commit FROM provenance"), "");
-  EXPECT_NE(text(db, "SELECT compiler FROM provenance"), "");
+  EXPECT_EQ(query_text(db, "SELECT omp_threads * workers <= 2 FROM provenance"), "1");
+  EXPECT_EQ(query_text(db, "SELECT wall_s >= 0 AND cpu_s >= 0 FROM provenance"), "1");
+  EXPECT_NE(query_text(db, "SELECT git_commit FROM provenance"), "");
+  EXPECT_NE(query_text(db, "SELECT compiler FROM provenance"), "");
   const std::regex iso(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z)");
-  EXPECT_TRUE(std::regex_match(text(db, "SELECT started_at FROM provenance"), iso));
-  EXPECT_TRUE(std::regex_match(text(db, "SELECT ended_at FROM runs"), iso));
-  EXPECT_EQ(text(db, "SELECT command_line || '|' || user_tag || '|' || status FROM runs"),
+  EXPECT_TRUE(std::regex_match(query_text(db, "SELECT started_at FROM provenance"), iso));
+  EXPECT_TRUE(std::regex_match(query_text(db, "SELECT ended_at FROM runs"), iso));
+  EXPECT_EQ(query_text(db, "SELECT command_line || '|' || user_tag || '|' || status FROM runs"),
             "rotorsweep run s.json|nightly|completed");
-  EXPECT_EQ(text(db, "SELECT run_id FROM provenance"), text(db, "SELECT run_id FROM runs"));
+  EXPECT_EQ(query_text(db, "SELECT run_id FROM provenance"),
+            query_text(db, "SELECT run_id FROM runs"));
 }
 
 TEST(SweepDeterminism, OneAndTwoWorkersStoreIdenticalPhysics) {
@@ -174,8 +170,8 @@ TEST(SweepDeterminism, OneAndTwoWorkersStoreIdenticalPhysics) {
   const char* sql =
       "SELECT group_concat(job_key || ' ' || status || ' ' || result, char(10)) FROM "
       "(SELECT * FROM jobs JOIN results USING(job_key) ORDER BY job_key)";
-  const std::string one = text(dir.file("one.sqlite"), sql);
-  EXPECT_EQ(one, text(dir.file("two.sqlite"), sql));
+  const std::string one = query_text(dir.file("one.sqlite"), sql);
+  EXPECT_EQ(one, query_text(dir.file("two.sqlite"), sql));
   EXPECT_GT(one.size(), 1000u);
 }
 
