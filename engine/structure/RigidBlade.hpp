@@ -43,8 +43,6 @@ class RigidBlade {
   const std::vector<std::string>& dof_names() const { return dof_names_; }
   /// Index of a dof in q, or -1 when held.
   int dof_index(const std::string& name) const;
-  /// Typical magnitude of each coordinate (rad), for finite-difference steps.
-  double dof_scale(int i) const { return 0.01 + 0.0 * i; }
 
   /// Angles, rates and acceleration bias from the coordinates and the pitch input.
   BladeAngles angles(const DofVec& q, const DofVec& qd, const PitchInput& pitch) const;
