@@ -44,17 +44,28 @@ FloquetResult floquet(const OdeSystem& sys, const Eigen::VectorXd& x0_periodic,
   if (x0_periodic.size() != n) throw std::invalid_argument("floquet: x0 has the wrong size");
   const double T = sys.period() > 0.0 ? sys.period() : kTwoPi;
   const auto& states = sys.states();
-
-  FloquetResult out;
   Monodromy mono = compute_monodromy(sys, x0_periodic, T, opt.integ, opt.fd_eps, opt.threads);
-  out.monodromy = std::move(mono.matrix);
-  out.summary.absorb(mono.summary);
-  out.determinant = out.monodromy.determinant();
-
   long avg_evals = 0;
   const Eigen::MatrixXd Abar = averaged_jacobian(sys, x0_periodic, T, opt.integ, opt.fd_eps,
                                                  opt.averaging_points, &avg_evals);
+  FloquetResult out = floquet_from_monodromy(mono.matrix, Abar, states, T);
+  out.summary.absorb(mono.summary);
   out.summary.rhs_evaluations += avg_evals;
+  out.summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+FloquetResult floquet_from_monodromy(const Eigen::MatrixXd& monodromy, const Eigen::MatrixXd& Abar,
+                                     const std::vector<StateInfo>& states, double T) {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(monodromy.rows());
+  if (monodromy.cols() != n || Abar.rows() != n || Abar.cols() != n ||
+      static_cast<int>(states.size()) != n)
+    throw std::invalid_argument("floquet_from_monodromy: inconsistent sizes");
+  FloquetResult out;
+  out.monodromy = monodromy;
+  out.determinant = out.monodromy.determinant();
 
   Eigen::EigenSolver<Eigen::MatrixXd> esM(out.monodromy, true);
   Eigen::EigenSolver<Eigen::MatrixXd> esA(Abar, true);

@@ -51,4 +51,10 @@ struct FloquetOptions {
 FloquetResult floquet(const OdeSystem& sys, const Eigen::VectorXd& x0_periodic,
                       const FloquetOptions& opt = {});
 
+/// Steps 2-4 of floquet() for a monodromy matrix `monodromy` over period T (rad) and the
+/// azimuth-averaged Jacobian `Abar` computed elsewhere (for example from a harmonic-balance
+/// orbit, SampledMonodromy.hpp). summary.rhs_evaluations is 0.
+FloquetResult floquet_from_monodromy(const Eigen::MatrixXd& monodromy, const Eigen::MatrixXd& Abar,
+                                     const std::vector<StateInfo>& states, double T);
+
 }  // namespace rotorsweep

@@ -1,0 +1,132 @@
+#include "engine/analysis/SampledMonodromy.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "engine/analysis/TrigInterpolant.hpp"
+#include "engine/core/OdeSystem.hpp"
+
+namespace rotorsweep {
+
+namespace {
+
+/// vec(Phi)' = vec(A(psi) Phi), A(psi) from the interpolant of vec(A_j) (column-major).
+class InterpolatedVariational final : public OdeSystem {
+ public:
+  InterpolatedVariational(TrigInterpolant a, int n) : a_(std::move(a)), n_(n) {
+    states_.resize(static_cast<std::size_t>(n) * n);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        states_[j * n + i].name = "Phi(" + std::to_string(i) + "," + std::to_string(j) + ")";
+    avec_.resize(n * n);
+  }
+  int size() const override { return n_ * n_; }
+  int rhs(double psi, const Eigen::VectorXd& z, Eigen::VectorXd& zdot) override {
+    ++rhs_count_;
+    a_.evaluate(psi, avec_);
+    const Eigen::Map<const Eigen::MatrixXd> A(avec_.data(), n_, n_);
+    const Eigen::Map<const Eigen::MatrixXd> Phi(z.data(), n_, n_);
+    Eigen::Map<Eigen::MatrixXd> dPhi(zdot.data(), n_, n_);
+    dPhi.noalias() = A * Phi;
+    return 0;
+  }
+  const std::vector<StateInfo>& states() const override { return states_; }
+  double period() const override { return 2.0 * std::numbers::pi; }
+  std::unique_ptr<OdeSystem> clone() const override {
+    return std::make_unique<InterpolatedVariational>(*this);
+  }
+
+ private:
+  TrigInterpolant a_;
+  int n_;
+  std::vector<StateInfo> states_;
+  Eigen::VectorXd avec_;
+};
+
+}  // namespace
+
+SampledMonodromy sampled_monodromy(const std::vector<Eigen::MatrixXd>& jacobians,
+                                   const IntegratorOptions& integ) {
+  const auto start = std::chrono::steady_clock::now();
+  if (jacobians.empty()) throw std::invalid_argument("sampled_monodromy: no samples");
+  const int n = static_cast<int>(jacobians.front().rows());
+  std::vector<Eigen::VectorXd> vecs;
+  vecs.reserve(jacobians.size());
+  for (const auto& A : jacobians) {
+    if (A.rows() != n || A.cols() != n)
+      throw std::invalid_argument("sampled_monodromy: Jacobians of different sizes");
+    vecs.push_back(Eigen::Map<const Eigen::VectorXd>(A.data(), n * n));
+  }
+  TrigInterpolant interp(vecs);
+  SampledMonodromy out;
+  out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
+  InterpolatedVariational sys(std::move(interp), n);
+  // Nonstiff and linear: Adams with functional iteration needs no n^2 x n^2 linear solves.
+  IntegratorOptions o = integ;
+  if (o.method == "adams") o.nonlinear_solver = "fixed_point";
+  CvodeIntegrator cv(sys, o);
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  const Eigen::VectorXd z0 = Eigen::Map<const Eigen::VectorXd>(I.data(), n * n);
+  const Eigen::VectorXd z = cv.integrate(0.0, z0, 2.0 * std::numbers::pi);
+  out.matrix = Eigen::Map<const Eigen::MatrixXd>(z.data(), n, n);
+  out.summary.termination = "ok";
+  out.summary.rhs_evaluations = 0;  // no model evaluations
+  out.summary.message =
+      "monodromy of the interpolated Jacobian: " + std::to_string(sys.rhs_count()) + " evaluations";
+  out.summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+SampledMonodromy sampled_monodromy_magnus(const std::vector<Eigen::MatrixXd>& jacobians,
+                                          int intervals) {
+  const auto start = std::chrono::steady_clock::now();
+  if (jacobians.empty()) throw std::invalid_argument("sampled_monodromy: no samples");
+  if (intervals < 1) throw std::invalid_argument("sampled_monodromy: intervals must be >= 1");
+  const int n = static_cast<int>(jacobians.front().rows());
+  std::vector<Eigen::VectorXd> vecs;
+  vecs.reserve(jacobians.size());
+  for (const auto& A : jacobians) {
+    if (A.rows() != n || A.cols() != n)
+      throw std::invalid_argument("sampled_monodromy: Jacobians of different sizes");
+    vecs.push_back(Eigen::Map<const Eigen::VectorXd>(A.data(), n * n));
+  }
+  const TrigInterpolant interp(vecs);
+  SampledMonodromy out;
+  out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
+  const double h = 2.0 * std::numbers::pi / intervals;
+  const double c = std::sqrt(15.0) / 10.0;  // Gauss nodes 1/2 - c, 1/2, 1/2 + c
+  Eigen::VectorXd v1, v2, v3;
+  Eigen::MatrixXd Phi = Eigen::MatrixXd::Identity(n, n);
+  auto bracket = [](const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y) -> Eigen::MatrixXd {
+    return X * Y - Y * X;
+  };
+  for (int k = 0; k < intervals; ++k) {
+    const double t = k * h;
+    interp.evaluate(t + (0.5 - c) * h, v1);
+    interp.evaluate(t + 0.5 * h, v2);
+    interp.evaluate(t + (0.5 + c) * h, v3);
+    const Eigen::Map<const Eigen::MatrixXd> A1(v1.data(), n, n), A2(v2.data(), n, n),
+        A3(v3.data(), n, n);
+    const Eigen::MatrixXd a1 = h * A2;
+    const Eigen::MatrixXd a2 = (std::sqrt(15.0) * h / 3.0) * (A3 - A1);
+    const Eigen::MatrixXd a3 = (10.0 * h / 3.0) * (A3 - 2.0 * A2 + A1);
+    const Eigen::MatrixXd C1 = bracket(a1, a2);
+    const Eigen::MatrixXd C2 = (-1.0 / 60.0) * bracket(a1, 2.0 * a3 + C1);
+    const Eigen::MatrixXd Omega =
+        a1 + a3 / 12.0 + (1.0 / 240.0) * bracket(-20.0 * a1 - a3 + C1, a2 + C2);
+    Phi = Omega.exp() * Phi;
+  }
+  out.matrix = Phi;
+  out.summary.termination = "ok";
+  out.summary.message = "monodromy of the interpolated Jacobian: sixth-order Magnus, " +
+                        std::to_string(intervals) + " steps";
+  out.summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace rotorsweep

@@ -1,0 +1,55 @@
+#include "engine/analysis/TrigInterpolant.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace rotorsweep {
+
+TrigInterpolant::TrigInterpolant(const std::vector<Eigen::VectorXd>& samples) {
+  const int P = static_cast<int>(samples.size());
+  if (P < 3 || P % 2 == 0)
+    throw std::invalid_argument("TrigInterpolant: needs an odd number (>= 3) of samples");
+  const int n = static_cast<int>(samples.front().size());
+  const int H = (P - 1) / 2;
+  a0_.setZero(n);
+  a_.setZero(n, H);
+  b_.setZero(n, H);
+  for (int j = 0; j < P; ++j) {
+    if (samples[j].size() != n)
+      throw std::invalid_argument("TrigInterpolant: samples of different sizes");
+    a0_ += samples[j] / P;
+    for (int k = 1; k <= H; ++k) {
+      // Angles reduced with integer arithmetic: (k j mod P) 2 pi / P.
+      const double arg = 2.0 * std::numbers::pi * ((static_cast<long>(k) * j) % P) / P;
+      a_.col(k - 1) += (2.0 / P) * std::cos(arg) * samples[j];
+      b_.col(k - 1) += (2.0 / P) * std::sin(arg) * samples[j];
+    }
+  }
+}
+
+void TrigInterpolant::evaluate(double psi, Eigen::VectorXd& out) const {
+  out = a0_;
+  const double c1 = std::cos(psi), s1 = std::sin(psi);
+  double c = 1.0, s = 0.0;
+  for (int k = 0; k < harmonics(); ++k) {
+    const double cn = c * c1 - s * s1;  // cos((k+1) psi) by the angle-addition recurrence
+    s = s * c1 + c * s1;
+    c = cn;
+    out.noalias() += c * a_.col(k) + s * b_.col(k);
+  }
+}
+
+Eigen::VectorXd TrigInterpolant::amplitude(int k) const {
+  if (k < 1 || k > harmonics()) throw std::out_of_range("TrigInterpolant: harmonic out of range");
+  return (a_.col(k - 1).array().square() + b_.col(k - 1).array().square()).sqrt();
+}
+
+std::vector<Eigen::VectorXd> resample(const std::vector<Eigen::VectorXd>& samples, int points) {
+  const TrigInterpolant f(samples);
+  std::vector<Eigen::VectorXd> out(points);
+  for (int j = 0; j < points; ++j) f.evaluate(2.0 * std::numbers::pi * j / points, out[j]);
+  return out;
+}
+
+}  // namespace rotorsweep
