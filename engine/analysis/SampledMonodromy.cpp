@@ -1,5 +1,6 @@
 #include "engine/analysis/SampledMonodromy.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -127,6 +128,26 @@ SampledMonodromy sampled_monodromy_magnus(const std::vector<Eigen::MatrixXd>& ja
   out.summary.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
+}
+
+SampledMonodromy sampled_monodromy_magnus_adaptive(const std::vector<Eigen::MatrixXd>& jacobians,
+                                                   double rtol) {
+  const auto start = std::chrono::steady_clock::now();
+  int steps = std::max(32, static_cast<int>(jacobians.size()));
+  SampledMonodromy coarse = sampled_monodromy_magnus(jacobians, steps);
+  for (;;) {
+    steps *= 2;
+    SampledMonodromy fine = sampled_monodromy_magnus(jacobians, steps);
+    const double scale = fine.matrix.cwiseAbs().maxCoeff();
+    const double estimate = (fine.matrix - coarse.matrix).cwiseAbs().maxCoeff() / 63.0;
+    if (estimate <= rtol * scale || steps >= 8192) {
+      fine.summary.message += ", error estimate " + std::to_string(estimate / scale) + " relative";
+      fine.summary.wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return fine;
+    }
+    coarse = std::move(fine);
+  }
 }
 
 }  // namespace rotorsweep

@@ -119,5 +119,30 @@ TEST(SampledMonodromy, ConstantJacobianGivesTheMatrixExponential) {
   EXPECT_LE((s.mean - A).cwiseAbs().maxCoeff(), 1e-15);
 }
 
+// Sixth-order Magnus: exact for constant A, O(h^6) otherwise (halving the step divides the
+// error by ~64 until roundoff); with step doubling to 1e-10 it equals the variational
+// integration (itself at rtol 1e-10).
+TEST(SampledMonodromy, MagnusIsSixthOrderAndExactForConstantA) {
+  Eigen::MatrixXd A(2, 2);
+  A << -0.2, 1.0, -1.5, -0.1;
+  const SampledMonodromy c = sampled_monodromy_magnus(std::vector<Eigen::MatrixXd>(5, A), 3);
+  EXPECT_LE((c.matrix - (kTwoPi * A).exp()).cwiseAbs().maxCoeff(), 1e-13);
+
+  FlappingBlade sys(6.0, 1.0, 1.0);
+  const Monodromy ref =
+      compute_monodromy(sys, Eigen::VectorXd::Zero(2), kTwoPi, IntegratorOptions{}, 1e-5, 1);
+  const auto samples = sample_jacobian(sys, 9);  // 19 samples
+  std::vector<double> err;
+  for (int steps : {8, 16, 32}) {
+    const SampledMonodromy m = sampled_monodromy_magnus(samples, steps);
+    err.push_back((m.matrix - ref.matrix).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(err[0] / err[1], 40.0);  // 2^6 = 64 asymptotically
+  EXPECT_GT(err[1] / err[2], 40.0);
+  const SampledMonodromy m = sampled_monodromy_magnus_adaptive(samples, 1e-10);
+  EXPECT_LE((m.matrix - ref.matrix).cwiseAbs().maxCoeff(), 1e-8 * ref.matrix.norm());
+  EXPECT_THROW(sampled_monodromy_magnus(samples, 0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rotorsweep
