@@ -10,11 +10,14 @@ endfunction()
 rs_engine_lib(rs_core core Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
               SUNDIALS::cvodes_shared SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
               SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+# Eigen must not start OpenMP threads of its own inside a job (matrix products and LU): the
+# job's threads are budgeted explicitly (numerics.threads, scheduler workers x threads <= cores).
+target_compile_definitions(rs_core PUBLIC EIGEN_DONT_PARALLELIZE)
 rs_engine_lib(rs_analysis analysis rs_core)
 rs_engine_lib(rs_structure structure rs_core)
 rs_engine_lib(rs_aero aero rs_core)
 rs_engine_lib(rs_inflow inflow rs_core)
-rs_engine_lib(rs_rotor rotor rs_structure rs_aero rs_inflow rs_core)
+rs_engine_lib(rs_rotor rotor rs_structure rs_aero rs_inflow rs_analysis rs_core)
 rs_engine_lib(rs_jobs jobs rs_rotor rs_analysis rs_core valijson)
 
 # The JSON Schemas are compiled into rs_jobs (an installed binary needs no source tree): each

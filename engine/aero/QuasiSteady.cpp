@@ -39,17 +39,17 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
   const Eigen::Vector3d w = air - k.v - Eigen::Vector3d::UnitZ().cross(k.p);
 
   Eigen::Matrix3d frame;
-  double fy = 0.0, fz = 0.0, moment = 0.0, ut = 0.0, up = 0.0, alpha = 0.0;
+  double fy = 0.0, fz = 0.0, moment = 0.0, ut = 0.0, up = 0.0, up34 = 0.0;
   if (!options_.small_angle) {
     frame = k.section;
     const Eigen::Vector3d ws = frame.transpose() * w;
     ut = -ws.y();
     up = -ws.z();
-    const double up34 = up - k.pitch_rate * d34;
+    up34 = up - k.pitch_rate * d34;
     const double sg = ut >= 0.0 ? 1.0 : -1.0;
     const double f = options_.reverse_flow ? 1.0 : sg;
-    const double speed = std::hypot(ut, up);
-    alpha = std::atan2(-up34 * sg, std::abs(ut));
+    const double speed = std::sqrt(ut * ut + up * up);  // |U| ~ 1: no overflow to guard
+    const double alpha = std::atan2(-up34 * sg, std::abs(ut));
     const double cl = lifting ? a * lift_angle(alpha) : 0.0;
     const double cd = airfoil_.cd0;
     fy = qfac_ * speed * (-cl * up - cd * ut) * f;
@@ -60,7 +60,7 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
     frame = k.frame;
     ut = -frame.col(1).dot(w);
     up = -frame.col(2).dot(w);
-    const double up34 = up - k.pitch_rate * d34;
+    up34 = up - k.pitch_rate * d34;
     const double sg = ut >= 0.0 ? 1.0 : -1.0;
     const double f = options_.reverse_flow ? sg : 1.0;
     const double th = k.pitch;
@@ -69,7 +69,6 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
     fz = lift;
     fy = -lift_inplane - qfac_ * airfoil_.cd0 * ut * ut * f;
     out.circulatory_normal = lift;
-    alpha = std::abs(ut) > 1e-12 ? th - up34 / ut : 0.0;
     moment = y_ac * fz + (lifting ? qfac_ * c * airfoil_.cm0 * ut * ut * f : 0.0);
   }
   out.normal = frame.col(2);
@@ -87,7 +86,7 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
   }
   out.force = frame.col(1) * fy + frame.col(2) * fz;
   out.moment = moment;
-  out.angle_of_attack = alpha;
+  out.normal_velocity_34 = up34;
   out.tangential_velocity = ut;
   out.normal_velocity = up;
   return out;

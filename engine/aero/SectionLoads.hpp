@@ -15,11 +15,11 @@ namespace rotorsweep::aero {
 /// pitch-rate Jacobian.
 struct SectionLoads {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< rotating hub frame components
-  double moment = 0.0;               ///< nose-up moment about the feathering (span) axis
-  double circulatory_normal = 0.0;   ///< circulatory force along the section normal
-  double angle_of_attack = 0.0;      ///< rad, at the three-quarter chord
-  double tangential_velocity = 0.0;  ///< U_T, over Omega R
-  double normal_velocity = 0.0;      ///< U_P (positive down through the section)
+  double moment = 0.0;              ///< nose-up moment about the feathering (span) axis
+  double circulatory_normal = 0.0;  ///< circulatory force along the section normal
+  double normal_velocity_34 = 0.0;  ///< U_P at the three-quarter chord (alpha = atan2(-U_P34, U_T))
+  double tangential_velocity = 0.0;                   ///< U_T, over Omega R
+  double normal_velocity = 0.0;                       ///< U_P (positive down through the section)
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< section normal, rotating frame
   double am_mass = 0.0;     ///< apparent mass per unit span (pi rho b^2, nondimensional)
   double am_offset = 0.0;   ///< mid-chord ahead of the feathering axis, over R

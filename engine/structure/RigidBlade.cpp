@@ -171,12 +171,27 @@ void RigidBlade::exact_point(const BladePose& pose, double s, double y, double c
   // X = Rx(theta + twist) from the angle-addition formulas (no trigonometry per point).
   const double c = pose.cos_pitch * cos_twist - pose.sin_pitch * sin_twist;
   const double sn = pose.sin_pitch * cos_twist + pose.cos_pitch * sin_twist;
-  const Vec3 u0(s, c * y, sn * y);      // X rho, rho = (s, y, 0)
-  const Vec3 u1(0.0, -sn * y, c * y);   // X Sx rho
-  const Vec3 u2(0.0, -c * y, -sn * y);  // X Sx^2 rho
   Mat3 X;
   X << 1, 0, 0, 0, c, -sn, 0, sn, c;
   section.noalias() = pose.BZ * X;
+  const Vec3& w = pose.angles.rate;
+  if (y == 0.0) {
+    // A point on the feathering axis (every aerodynamic station): the pitch terms vanish.
+    const Vec3 zu0 = s * Z.col(0);
+    const Vec3 zsz_u0 = s * Z.col(1);
+    p = params_.hinge_offset * kX + s * pose.BZ.col(0);
+    Pa.col(0) = -(B * kY.cross(zu0));
+    Pa.col(1) = -(B * zsz_u0);
+    Pa.col(2).setZero();
+    const Vec3 h_bb = B * kY.cross(kY.cross(zu0));
+    const Vec3 h_zz = -s * pose.BZ.col(0);
+    const Vec3 h_bz = B * kY.cross(zsz_u0);
+    hess_rate = h_bb * w(0) * w(0) + h_zz * w(1) * w(1) + 2.0 * h_bz * w(0) * w(1);
+    return;
+  }
+  const Vec3 u0(s, c * y, sn * y);      // X rho, rho = (s, y, 0)
+  const Vec3 u1(0.0, -sn * y, c * y);   // X Sx rho
+  const Vec3 u2(0.0, -c * y, -sn * y);  // X Sx^2 rho
   p = params_.hinge_offset * kX + pose.BZ * u0;
   const Vec3 zu0 = Z * u0;
   const Vec3 zsz_u0 = Z * kZ.cross(u0);
@@ -184,7 +199,6 @@ void RigidBlade::exact_point(const BladePose& pose, double s, double y, double c
   Pa.col(0) = -(B * kY.cross(zu0));
   Pa.col(1) = -(B * zsz_u0);
   Pa.col(2) = B * zu1;
-  const Vec3& w = pose.angles.rate;
   const Vec3 h_bb = B * kY.cross(kY.cross(zu0));
   const Vec3 h_zz = B * (Z * kZ.cross(kZ.cross(u0)));
   const Vec3 h_tt = B * (Z * u2);
