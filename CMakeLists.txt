@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.22)
 project(rotorsweep VERSION 0.1.0 LANGUAGES CXX)
 
 # Bumped whenever a change can alter any physics field of any result: part of every job key.
-set(ROTORSWEEP_MODEL_VERSION "rs-model-1" CACHE STRING "physics model version (enters job keys)")
+# rs-model-2: harmonic balance became the default periodic method (results move ~1e-6).
+set(ROTORSWEEP_MODEL_VERSION "rs-model-2")
 
 option(ROTORSWEEP_TESTS "build the GoogleTest suites" ON)
 option(ROTORSWEEP_BENCH "build the Google Benchmark programs" ON)

@@ -39,8 +39,31 @@ void BM_SoftInplaneTrimFloquet(benchmark::State& state) {
 }
 BENCHMARK(BM_SoftInplaneTrimFloquet)->Unit(benchmark::kMillisecond);
 
+/// The same job by Newton shooting on CVODE integrations (numerics.periodic_method), the
+/// reference method of the harmonic-balance tests.
+void BM_SoftInplaneTrimFloquetShooting(benchmark::State& state) {
+  auto spec = load("soft_inplane_mu03.job.json");
+  spec["numerics"]["periodic_method"] = "shooting";
+  run(state, spec);
+}
+BENCHMARK(BM_SoftInplaneTrimFloquetShooting)->Unit(benchmark::kMillisecond);
+
+/// Harmonic balance with other oversampling factors (accuracy vs cost: balance_test.cpp).
+void BM_SoftInplaneTrimFloquetOversampling(benchmark::State& state) {
+  auto spec = load("soft_inplane_mu03.job.json");
+  spec["numerics"]["balance_oversampling"] = state.range(0);
+  run(state, spec);
+}
+BENCHMARK(BM_SoftInplaneTrimFloquetOversampling)
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(5)
+    ->Unit(benchmark::kMillisecond);
+
+/// Shooting at looser integration tolerances.
 void BM_SoftInplaneTrimFloquetRtol(benchmark::State& state) {
   auto spec = load("soft_inplane_mu03.job.json");
+  spec["numerics"]["periodic_method"] = "shooting";
   spec["numerics"]["rtol"] = std::pow(10.0, -static_cast<double>(state.range(0)));
   spec["numerics"]["atol"] = std::pow(10.0, -static_cast<double>(state.range(0)) - 2);
   spec["numerics"]["periodic_tolerance"] = std::pow(10.0, -static_cast<double>(state.range(0)) + 1);

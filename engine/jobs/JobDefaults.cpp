@@ -30,7 +30,10 @@ nlohmann::json make_defaults() {
     "numerics": {"rtol": 1e-10, "atol": 1e-12, "integrator": "adams",
                  "periodic_tolerance": 1e-8, "max_iterations": 25, "fd_eps": 1e-5,
                  "transient_periods": 2, "output_points": 72, "harmonics": 8,
-                 "stability_method": "auto", "threads": 0}
+                 "stability_method": "auto", "threads": 0,
+                 "periodic_method": "harmonic_balance", "balance_harmonics": 0,
+                 "balance_oversampling": 3,
+                 "truncation_tolerance": 1e-7}
   })json");
 }
 

@@ -263,11 +263,35 @@ JobSpec parse_job_spec(const json& raw) {
                 : sm == "floquet" ? StabilityMethod::kFloquet
                                   : StabilityMethod::kEigen;
   n.threads = r.integer("/numerics/threads", 0, 256);
+  n.shooting =
+      r.choice("/numerics/periodic_method", {"harmonic_balance", "shooting"}) == "shooting";
+  n.balance_harmonics = r.integer("/numerics/balance_harmonics", 0, 64);
+  n.balance_oversampling = r.integer("/numerics/balance_oversampling", 1, 9);
+  if (n.balance_oversampling % 2 == 0)
+    throw SpecError("/numerics/balance_oversampling", "must be odd (1, 3, 5, 7 or 9)");
+  n.truncation_tolerance = r.number("/numerics/truncation_tolerance", 0, 1e-3, true);
   if (n.stability == StabilityMethod::kEigen && c.advance_ratio > 0) {
     throw SpecError("/numerics/stability_method",
                     "eigen needs constant coefficients (advance_ratio 0); use floquet or auto");
   }
   return s;
+}
+
+rotor::RotorConfig rotor_config(const JobSpec& s) {
+  rotor::RotorConfig c;
+  c.blades = s.rotor.blades;
+  c.solidity = s.rotor.solidity;
+  c.lock_number = s.rotor.lock_number;
+  c.root_cutout = s.rotor.root_cutout;
+  c.tip_loss = s.rotor.tip_loss;
+  c.blade = s.rotor.blade;
+  c.airfoil = s.rotor.airfoil;
+  c.aero = s.aero;
+  c.inflow = s.inflow;
+  c.advance_ratio = s.condition.advance_ratio;
+  c.shaft_angle = s.condition.shaft_angle;
+  for (const auto& e : s.excitation) c.excitation.push_back({e.harmonic, e.amplitude, e.phase});
+  return c;
 }
 
 }  // namespace rotorsweep::jobs

@@ -8,6 +8,7 @@
 
 #include "engine/aero/AeroParams.hpp"
 #include "engine/inflow/InflowParams.hpp"
+#include "engine/rotor/RotorConfig.hpp"
 #include "engine/structure/RigidBladeParams.hpp"
 
 namespace rotorsweep::jobs {
@@ -65,6 +66,10 @@ struct NumericsSpec {
   int harmonics = 8;
   StabilityMethod stability = StabilityMethod::kAuto;
   int threads = 0;
+  bool shooting = false;               ///< periodic_method "shooting" (else harmonic balance)
+  int balance_harmonics = 0;           ///< 0 = adaptive
+  int balance_oversampling = 3;        ///< odd
+  double truncation_tolerance = 1e-7;  ///< rad
 };
 
 struct JobSpec {
@@ -81,6 +86,9 @@ struct JobSpec {
 /// Parses a job (already schema-valid or not): every semantic error throws SpecError with
 /// the JSON pointer of the field. Fills defaults.
 JobSpec parse_job_spec(const nlohmann::json& spec);
+
+/// The rotor model configuration of a parsed job.
+rotor::RotorConfig rotor_config(const JobSpec& spec);
 
 /// The analysis name of the contract ("trim", "response", ...).
 std::string to_string(Analysis analysis);

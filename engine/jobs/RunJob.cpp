@@ -9,12 +9,14 @@
 #include "engine/analysis/ConstantCoefficient.hpp"
 #include "engine/analysis/Floquet.hpp"
 #include "engine/analysis/Harmonics.hpp"
+#include "engine/analysis/SampledMonodromy.hpp"
 #include "engine/core/KinsolSolver.hpp"
 #include "engine/core/SpecError.hpp"
 #include "engine/core/Units.hpp"
 #include "engine/jobs/JobDefaults.hpp"
 #include "engine/jobs/JobSpec.hpp"
 #include "engine/jobs/SchemaValidator.hpp"
+#include "engine/rotor/BalanceTrim.hpp"
 #include "engine/rotor/RotorTrim.hpp"
 #include "rotorsweep/BuildInfo.hpp"
 
@@ -24,23 +26,6 @@ namespace {
 
 using nlohmann::json;
 using units::to_deg;
-
-rotor::RotorConfig make_config(const JobSpec& s) {
-  rotor::RotorConfig c;
-  c.blades = s.rotor.blades;
-  c.solidity = s.rotor.solidity;
-  c.lock_number = s.rotor.lock_number;
-  c.root_cutout = s.rotor.root_cutout;
-  c.tip_loss = s.rotor.tip_loss;
-  c.blade = s.rotor.blade;
-  c.airfoil = s.rotor.airfoil;
-  c.aero = s.aero;
-  c.inflow = s.inflow;
-  c.advance_ratio = s.condition.advance_ratio;
-  c.shaft_angle = s.condition.shaft_angle;
-  for (const auto& e : s.excitation) c.excitation.push_back({e.harmonic, e.amplitude, e.phase});
-  return c;
-}
 
 IntegratorOptions integrator_options(const NumericsSpec& n) {
   IntegratorOptions o;
@@ -80,7 +65,7 @@ json trim_json(const JobSpec& s, const rotor::TrimSolution& t) {
   const double lam_c = s.condition.advance_ratio * std::tan(s.condition.shaft_angle);
   const double lambda_mean =
       s.inflow.kind == inflow::InflowKind::kConstant ? s.inflow.lambda : lam_c + t.inputs.lambda_i;
-  return {
+  json out = {
       {"converged", t.converged},
       {"controls_deg",
        {{"theta0", to_deg(t.inputs.theta0)},
@@ -98,8 +83,15 @@ json trim_json(const JobSpec& s, const rotor::TrimSolution& t) {
        {{"zeta0", to_deg(p.zeta0)}, {"zeta1c", to_deg(p.zeta1c)}, {"zeta1s", to_deg(p.zeta1s)}}},
       {"lambda_mean", lambda_mean},
       {"lambda_i", t.inputs.lambda_i},
-      {"residual", t.summary.residual_norm},
-      {"periodicity_defect", t.periodicity_defect}};
+      {"residual", t.summary.residual_norm}};
+  if (t.method == "harmonic_balance") {
+    out["method"] = t.method;
+    out["harmonic_balance"] = {{"harmonics", t.balance_harmonics}, {"truncation", t.truncation}};
+  } else {
+    out["method"] = t.method;
+    out["periodicity_defect"] = t.periodicity_defect;
+  }
+  return out;
 }
 
 json response_json(const JobSpec& s, const rotor::TrimSolution& t, const rotor::RotorModel& model) {
@@ -173,7 +165,7 @@ Eigen::VectorXd equilibrium(rotor::RotorModel& model, const NumericsSpec& n, Sum
 
 json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
   json out;
-  rotor::RotorConfig cfg = make_config(s);
+  rotor::RotorConfig cfg = rotor_config(s);
 
   if (s.analysis == Analysis::kModes) {
     cfg.aerodynamics = false;
@@ -217,6 +209,11 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
   topt.transient_periods = s.numerics.transient_periods;
   topt.samples = s.numerics.output_points;
   topt.fd_eps = s.numerics.fd_eps;
+  topt.method = s.numerics.shooting ? rotor::PeriodicMethod::kShooting
+                                    : rotor::PeriodicMethod::kHarmonicBalance;
+  topt.balance_harmonics = s.numerics.balance_harmonics;
+  topt.truncation_tolerance = s.numerics.truncation_tolerance;
+  topt.balance_oversampling = s.numerics.balance_oversampling;
   const rotor::TrimSolution trim = rotor::trim_rotor(model, problem, guess, topt);
   summary = trim.summary;
   out["trim"] = trim_json(s, trim);
@@ -238,6 +235,15 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
     FloquetResult r;
     if (eigen) {
       r = constant_coefficient_modes(model, trim.x0, 0.0, s.numerics.fd_eps);
+    } else if (trim.method == "harmonic_balance") {
+      // Floquet about the collocation orbit: Jacobians at its points, monodromy of their
+      // trigonometric interpolant (no further integration of the model).
+      const long rhs0 = model.rhs_count();
+      const auto A = rotor::orbit_jacobians(model, trim.balance_states, s.numerics.fd_eps);
+      const SampledMonodromy mono = sampled_monodromy_magnus_adaptive(A, s.numerics.rtol);
+      r = floquet_from_monodromy(mono.matrix, mono.mean, model.states(), units::kTwoPi);
+      r.summary.rhs_evaluations = model.rhs_count() - rhs0;
+      r.summary.message += "; " + mono.summary.message;
     } else {
       FloquetOptions fo;
       fo.integ = integrator_options(s.numerics);
@@ -258,7 +264,7 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
 void validate_job(const nlohmann::json& spec) {
   validate_against_schema(spec, SchemaKind::kJob);
   const JobSpec s = parse_job_spec(spec);
-  rotor::RotorModel check(make_config(s));  // spring sizing errors are spec errors
+  rotor::RotorModel check(rotor_config(s));  // spring sizing errors are spec errors
   (void)check;
 }
 

@@ -6,18 +6,12 @@
 #include "engine/core/KinsolSolver.hpp"
 #include "engine/core/SpecError.hpp"
 #include "engine/core/Units.hpp"
+#include "engine/rotor/BalanceTrim.hpp"
+#include "engine/rotor/TrimUnknowns.hpp"
 
 namespace rotorsweep::rotor {
 
 namespace {
-
-/// Which entries of u hold what.
-struct Layout {
-  int n = 0;                 ///< states
-  std::vector<int> control;  ///< 0 theta0, 1 theta1c, 2 theta1s
-  bool momentum = false;
-  int size() const { return n + static_cast<int>(control.size()) + (momentum ? 1 : 0); }
-};
 
 /// The rotor with five quadrature states appended (the integrals over azimuth of the
 /// observed aerodynamic thrust and torque and of beta, beta cos psi, beta sin psi), so one
@@ -62,13 +56,10 @@ class ObservedRotor final : public OdeSystem {
 };
 
 /// Trim quantities from the quadrature states at psi = 2 pi.
-struct Means {
-  double CT = 0.0, CQ = 0.0, beta0 = 0.0, beta1c = 0.0, beta1s = 0.0;
-};
-Means means(const RotorModel& model, const Eigen::VectorXd& end) {
+TrimMeans means(const RotorModel& model, const Eigen::VectorXd& end) {
   const int n = model.size();
   const double f = model.coefficient_factor();
-  Means m;
+  TrimMeans m;
   m.CT = f * end(n) / units::kTwoPi;
   m.CQ = -f * end(n + 1) / units::kTwoPi;
   m.beta0 = end(n + 2) / units::kTwoPi;
@@ -77,84 +68,37 @@ Means means(const RotorModel& model, const Eigen::VectorXd& end) {
   return m;
 }
 
-void apply(const Layout& L, const Eigen::VectorXd& u, RotorInputs& in) {
-  for (std::size_t i = 0; i < L.control.size(); ++i) {
-    const double v = u(L.n + static_cast<int>(i));
-    if (L.control[i] == 0) in.theta0 = v;
-    if (L.control[i] == 1) in.theta1c = v;
-    if (L.control[i] == 2) in.theta1s = v;
-  }
-  if (L.momentum) in.lambda_i = u(L.size() - 1);
-}
-
-}  // namespace
-
-TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const RotorInputs& guess,
-                        const TrimOptions& opt) {
+/// Newton shooting (see RotorTrim.hpp).
+TrimSolution trim_rotor_shooting(RotorModel& model, const TrimProblem& problem,
+                                 const RotorInputs& guess, const TrimOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
   const long rhs_start = model.rhs_count();
   const auto& cfg = model.config();
-  const double mu = cfg.advance_ratio;
-  const bool hover = mu == 0.0 && cfg.excitation.empty() && problem.beta1c_target == 0.0 &&
-                     problem.beta1s_target == 0.0;
-
-  Layout L;
-  L.n = model.size();
-  L.momentum = model.inflow().uses_momentum();
-  if (problem.wind_tunnel) {
-    L.control.push_back(0);
-    if (!hover) {
-      L.control.push_back(1);
-      L.control.push_back(2);
-    }
-  }
-
-  RotorInputs in = guess;
-  if (problem.wind_tunnel && hover) in.theta1c = in.theta1s = 0.0;
-  const double sa = cfg.solidity * cfg.airfoil.lift_slope;
-  const double lam_c = mu * std::tan(cfg.shaft_angle);
-  if (L.momentum) {
-    // Blade-element / momentum estimate of the thrust for the starting inflow.
-    double ct = problem.wind_tunnel ? problem.CT_target : 0.0;
-    if (!problem.wind_tunnel) {
-      for (int it = 0; it < 20; ++it) {
-        const double lam = lam_c + model.inflow().momentum_lambda_i(ct);
-        ct = 0.5 * sa * (in.theta0 / 3.0 * (1.0 + 1.5 * mu * mu) - 0.5 * lam);
-      }
-    }
-    in.lambda_i = model.inflow().momentum_lambda_i(ct);
-  }
-  if (problem.wind_tunnel && guess.theta0 == 0.0) {
-    const double lam =
-        cfg.inflow.kind == inflow::InflowKind::kConstant ? cfg.inflow.lambda : lam_c + in.lambda_i;
-    in.theta0 = 3.0 * (2.0 * problem.CT_target / sa + 0.5 * lam) / (1.0 + 1.5 * mu * mu);
-  }
+  const TrimUnknowns tu = trim_unknowns(model, problem);
+  const int n = model.size();
+  const int N = n + tu.size();
+  RotorInputs in = initial_inputs(model, problem, tu, guess);
   model.set_inputs(in);
 
   CvodeIntegrator integ(model, opt.integ);
   ObservedRotor observed(model);
   CvodeIntegrator integ_obs(observed, opt.integ);
-  Eigen::VectorXd xa = Eigen::VectorXd::Zero(model.size() + ObservedRotor::kExtra);
+  Eigen::VectorXd xa = Eigen::VectorXd::Zero(n + ObservedRotor::kExtra);
   const int K_out = samples_per_rev(opt.samples, cfg.blades);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(L.n);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
   if (model.period() != 0.0) {
     for (int k = 0; k < opt.transient_periods; ++k) x = integ.integrate(0.0, x, units::kTwoPi);
   }
 
-  Eigen::VectorXd u(L.size());
-  u.head(L.n) = x;
-  for (std::size_t i = 0; i < L.control.size(); ++i) {
-    const int c = L.control[i];
-    u(L.n + static_cast<int>(i)) = c == 0 ? in.theta0 : c == 1 ? in.theta1c : in.theta1s;
-  }
-  if (L.momentum) u(L.size() - 1) = in.lambda_i;
+  Eigen::VectorXd u(N);
+  u.head(n) = x;
+  u.tail(tu.size()) = pack_parameters(tu, in);
 
-  const int ib = model.blade().dof_index("flap");
   // Trim quantities of the current unknowns: exact azimuthal means from the quadrature
   // states (periodic coefficients) or the equilibrium's loads (constant coefficients).
-  auto evaluate = [&](const Eigen::VectorXd& x0, Eigen::VectorXd& defect, Means& m) {
+  auto evaluate = [&](const Eigen::VectorXd& x0, Eigen::VectorXd& defect, TrimMeans& m) {
     if (model.period() == 0.0) {
-      Eigen::VectorXd xdot(L.n);
+      Eigen::VectorXd xdot(n);
       if (model.rhs(0.0, x0, xdot) != 0) return false;
       defect = xdot;
       const BladeLoads b = model.blade_loads(0.0, x0, 0);
@@ -164,34 +108,26 @@ TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const Rot
       m.beta0 = b.beta;
       return true;
     }
-    xa.head(L.n) = x0;
+    xa.head(n) = x0;
     xa.tail<ObservedRotor::kExtra>().setZero();
     const Eigen::VectorXd end = integ_obs.integrate(0.0, xa, units::kTwoPi);
-    defect = end.head(L.n) - x0;
+    defect = end.head(n) - x0;
     m = means(model, end);
     return true;
   };
   auto residual = [&](const Eigen::VectorXd& uu, Eigen::VectorXd& F) -> int {
     RotorInputs trial = in;
-    apply(L, uu, trial);
+    apply_parameters(tu, uu.tail(tu.size()), trial);
     model.set_inputs(trial);
-    Eigen::VectorXd defect(L.n);
-    Means p;
+    Eigen::VectorXd defect(n);
+    TrimMeans p;
     try {
-      if (!evaluate(uu.head(L.n), defect, p)) return 1;
+      if (!evaluate(uu.head(n), defect, p)) return 1;
     } catch (const PhysicsError&) {
       return 1;  // recoverable: KINSOL backtracks
     }
-    F.head(L.n) = defect;
-    int row = L.n;
-    if (problem.wind_tunnel) {
-      F(row++) = p.CT - problem.CT_target;
-      if (!hover) {
-        F(row++) = (ib >= 0 ? p.beta1c : 0.0) - problem.beta1c_target;
-        F(row++) = (ib >= 0 ? p.beta1s : 0.0) - problem.beta1s_target;
-      }
-    }
-    if (L.momentum) F(row++) = trial.lambda_i - model.inflow().momentum_lambda_i(p.CT);
+    F.head(n) = defect;
+    trim_residuals(model, problem, tu, trial, p, F.tail(tu.size()));
     return F.allFinite() ? 0 : 1;
   };
 
@@ -203,17 +139,17 @@ TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const Rot
   ko.fd_eps = std::max(opt.fd_eps, std::sqrt(10.0 * opt.integ.rtol));
   ko.central_differences = false;
   ko.max_setup_calls = 10;  // modified Newton first: the problem is nearly linear
-  ko.uscale = Eigen::VectorXd::Ones(L.size());
-  ko.fscale = Eigen::VectorXd::Ones(L.size());
-  for (int i = L.n; i < L.size(); ++i) ko.uscale(i) = 0.1;
+  ko.uscale = Eigen::VectorXd::Ones(N);
+  ko.fscale = Eigen::VectorXd::Ones(N);
+  for (int i = n; i < N; ++i) ko.uscale(i) = 0.1;
   Summary ks;
   {
-    KinsolSolver solver(L.size(), residual, ko);
+    KinsolSolver solver(N, residual, ko);
     ks = solver.solve(u);
   }
   if (ks.termination != "ok") {  // fall back on full Newton from where it stopped
     ko.max_setup_calls = 1;
-    KinsolSolver solver(L.size(), residual, ko);
+    KinsolSolver solver(N, residual, ko);
     Summary again = solver.solve(u);
     again.absorb(ks);
     ks = again;
@@ -228,15 +164,15 @@ TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const Rot
   }
 
   TrimSolution sol;
-  apply(L, u, in);
+  apply_parameters(tu, u.tail(tu.size()), in);
   model.set_inputs(in);
   sol.inputs = in;
-  sol.x0 = u.head(L.n);
+  sol.x0 = u.head(n);
   sol.samples = sample_revolution(model, integ, sol.x0, K_out);
   sol.performance = performance(model, sol.samples);
   {  // the exact means replace the sampled ones
-    Eigen::VectorXd defect(L.n);
-    Means m;
+    Eigen::VectorXd defect(n);
+    TrimMeans m;
     evaluate(sol.x0, defect, m);
     sol.performance.CT = m.CT;
     sol.performance.CQ = m.CQ;
@@ -248,12 +184,29 @@ TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const Rot
   }
   sol.periodicity_defect =
       model.period() == 0.0 ? 0.0 : (sol.samples.end_state - sol.x0).cwiseAbs().maxCoeff();
+  sol.method = model.period() == 0.0 ? "equilibrium" : "shooting";
   sol.converged = ks.termination == "ok";
   sol.summary = ks;
   sol.summary.rhs_evaluations = model.rhs_count() - rhs_start;
   sol.summary.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return sol;
+}
+
+}  // namespace
+
+TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const RotorInputs& guess,
+                        const TrimOptions& opt) {
+  if (opt.method == PeriodicMethod::kHarmonicBalance && model.period() != 0.0) {
+    TrimSolution hb;
+    if (trim_rotor_balance(model, problem, guess, opt, hb)) return hb;
+    // Not converged: shooting from the same guess, with the balance's account in the message.
+    TrimSolution sol = trim_rotor_shooting(model, problem, guess, opt);
+    sol.summary.absorb(hb.summary);
+    sol.summary.message = hb.summary.message + "; fell back on shooting: " + sol.summary.message;
+    return sol;
+  }
+  return trim_rotor_shooting(model, problem, guess, opt);
 }
 
 }  // namespace rotorsweep::rotor

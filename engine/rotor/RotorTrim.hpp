@@ -13,6 +13,8 @@
 /// (theta0, lambda_i) are trimmed, keeping constant coefficients.
 
 #include <Eigen/Dense>
+#include <string>
+#include <vector>
 
 #include "engine/core/CvodeIntegrator.hpp"
 #include "engine/core/Summary.hpp"
@@ -27,7 +29,16 @@ struct TrimProblem {
   double beta1c_target = 0.0, beta1s_target = 0.0;  ///< rad
 };
 
+/// How the periodic orbit is found: harmonic balance (BalanceTrim.hpp; falls back on shooting
+/// when it does not converge) or Newton shooting on CVODE integrations over one revolution.
+enum class PeriodicMethod { kHarmonicBalance, kShooting };
+
 struct TrimOptions {
+  PeriodicMethod method = PeriodicMethod::kHarmonicBalance;
+  int balance_harmonics = 0;           ///< harmonics H of the balance; 0 = adaptive (16, 32, 64)
+  double truncation_tolerance = 1e-7;  ///< adaptive balance: bound on the dropped harmonics, rad
+  int balance_oversampling = 3;        ///< fine-grid points per collocation point (odd, >= 1)
+  int balance_max_iterations = 0;      ///< Newton iterations of the balance; 0 = max_iterations
   IntegratorOptions integ;
   double tolerance = 1e-8;  ///< residual max-norm (rad, rad per rev, CT)
   int max_iterations = 30;
@@ -42,7 +53,12 @@ struct TrimSolution {
   Eigen::VectorXd x0;       ///< periodic state at psi = 0 (or equilibrium)
   PeriodicSamples samples;  ///< the periodic solution over one revolution
   RotorPerformance performance;
-  double periodicity_defect = 0.0;
+  double periodicity_defect = 0.0;  ///< shooting: max |x(2 pi) - x(0)|
+  std::string method = "shooting";  ///< "shooting" or "harmonic_balance"
+  int balance_harmonics = 0;        ///< harmonic balance: H
+  double truncation = 0.0;          ///< harmonic balance: truncation estimate, rad
+  /// Harmonic balance: the orbit on the fine (oversampled) grid, psi_j = 2 pi j / M.
+  std::vector<Eigen::VectorXd> balance_states;
   Summary summary;
 };
 

@@ -45,6 +45,8 @@ TEST(WindTunnelTrim, HoverMatchesMomentumAndBladeElementTheory) {
               6.0 * (th0 / 8.0 - lambda / 6.0), 1e-9);
 }
 
+void check_first_harmonic_trim(const nlohmann::json& r, const std::string& method);
+
 // mu = 0.1: the classical first-harmonic wind-tunnel trim of a centrally hinged blade with
 // zero tip-path-plane tilt (Johnson, Helicopter Theory, 1980, sections 5.2-5.4; Bramwell,
 // Helicopter Dynamics, ch. 3): with lambda from the engine's momentum solution,
@@ -56,16 +58,30 @@ TEST(WindTunnelTrim, HoverMatchesMomentumAndBladeElementTheory) {
 // flapping beta2 feeds back into the 1/rev balance through the mu sin psi and mu cos psi
 // terms, so its error is bounded by about 2 mu |beta2|, with beta2 taken from the engine's
 // own periodic response. That bound is the tolerance.
+// Both periodic methods (harmonic balance by default, and shooting) are held to it.
 TEST(WindTunnelTrim, MatchesClassicalFirstHarmonicTrimAtMu01) {
+  for (const char* method : {"harmonic_balance", "shooting"}) {
+    SCOPED_TRACE(method);
+    auto spec = articulated_job(0.1, 0.005);
+    spec["numerics"]["periodic_method"] = method;
+    check_first_harmonic_trim(run_ok(spec), method);
+  }
+}
+
+void check_first_harmonic_trim(const nlohmann::json& r, const std::string& method) {
   const double mu = 0.1, CT = 0.005, gamma = 6.0, sa = 0.07 * 2 * std::numbers::pi;
-  const auto r = run_ok(articulated_job(mu, CT));
   const auto& t = r.at("trim");
   ASSERT_TRUE(t.at("converged").get<bool>());
-  // The converged trim meets its targets.
+  ASSERT_EQ(t.at("method"), method);
+  // The converged trim meets its targets, and its orbit is periodic: exactly so for the
+  // balance (whose dropped harmonics are below 1e-7 rad), to 1e-7 for shooting.
   EXPECT_NEAR(t.at("CT").get<double>(), CT, 1e-9);
   EXPECT_NEAR(t.at("flapping_deg").at("beta1c").get<double>() * kDeg, 0.0, 1e-8);
   EXPECT_NEAR(t.at("flapping_deg").at("beta1s").get<double>() * kDeg, 0.0, 1e-8);
-  EXPECT_LT(t.at("periodicity_defect").get<double>(), 1e-7);
+  if (method == "shooting")
+    EXPECT_LT(t.at("periodicity_defect").get<double>(), 1e-7);
+  else
+    EXPECT_LT(t.at("harmonic_balance").at("truncation").get<double>(), 1e-7);
 
   const double lam = t.at("lambda_mean").get<double>();
   const double a = 1.0 / 3.0 + mu * mu / 2.0;
