@@ -33,7 +33,8 @@ nlohmann::json make_defaults() {
                  "stability_method": "auto", "threads": 0,
                  "periodic_method": "harmonic_balance", "balance_harmonics": 0,
                  "balance_oversampling": 3,
-                 "truncation_tolerance": 1e-7}
+                 "truncation_tolerance": 1e-7,
+                 "aliasing_tolerance": 1e-6}
   })json");
 }
 

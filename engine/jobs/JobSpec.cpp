@@ -269,6 +269,7 @@ JobSpec parse_job_spec(const json& raw) {
   n.balance_oversampling = r.integer("/numerics/balance_oversampling", 1, 9);
   if (n.balance_oversampling % 2 == 0)
     throw SpecError("/numerics/balance_oversampling", "must be odd (1, 3, 5, 7 or 9)");
+  n.aliasing_tolerance = r.number("/numerics/aliasing_tolerance", 0, 1e-2, true);
   n.truncation_tolerance = r.number("/numerics/truncation_tolerance", 0, 1e-3, true);
   if (n.stability == StabilityMethod::kEigen && c.advance_ratio > 0) {
     throw SpecError("/numerics/stability_method",

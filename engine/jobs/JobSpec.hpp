@@ -70,6 +70,7 @@ struct NumericsSpec {
   int balance_harmonics = 0;           ///< 0 = adaptive
   int balance_oversampling = 3;        ///< odd
   double truncation_tolerance = 1e-7;  ///< rad
+  double aliasing_tolerance = 1e-6;    ///< rad
 };
 
 struct JobSpec {

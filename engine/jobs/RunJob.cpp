@@ -86,7 +86,10 @@ json trim_json(const JobSpec& s, const rotor::TrimSolution& t) {
       {"residual", t.summary.residual_norm}};
   if (t.method == "harmonic_balance") {
     out["method"] = t.method;
-    out["harmonic_balance"] = {{"harmonics", t.balance_harmonics}, {"truncation", t.truncation}};
+    out["harmonic_balance"] = {{"harmonics", t.balance_harmonics},
+                               {"oversampling", t.balance_oversampling},
+                               {"truncation", t.truncation},
+                               {"aliasing", t.aliasing}};
   } else {
     out["method"] = t.method;
     out["periodicity_defect"] = t.periodicity_defect;
@@ -214,6 +217,7 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
   topt.balance_harmonics = s.numerics.balance_harmonics;
   topt.truncation_tolerance = s.numerics.truncation_tolerance;
   topt.balance_oversampling = s.numerics.balance_oversampling;
+  topt.aliasing_tolerance = s.numerics.aliasing_tolerance;
   const rotor::TrimSolution trim = rotor::trim_rotor(model, problem, guess, topt);
   summary = trim.summary;
   out["trim"] = trim_json(s, trim);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -18,6 +19,7 @@ namespace {
 
 constexpr int kFirstHarmonics = 16;
 constexpr int kMaxHarmonics = 64;
+constexpr int kMaxOversampling = 15;
 /// Forward-difference step of the Newton Jacobian, times the state scale (or 1 for the
 /// parameters): ~sqrt(machine epsilon), no integration noise to dominate.
 constexpr double kNewtonStep = 1e-7;
@@ -66,6 +68,7 @@ class Balance {
     Pi_ = (static_cast<double>(P_) / M_) * E_.transpose();
   }
   int size() const { return P_ * n_ + m_; }
+  int parameters() const { return m_; }
   int fine_points() const { return M_; }
 
   RotorInputs inputs(const Eigen::VectorXd& z) const {
@@ -177,11 +180,6 @@ class Balance {
     model_.set_inputs(in);
     return true;
   }
-  std::vector<Eigen::VectorXd> orbit(const Eigen::VectorXd& z) const {
-    std::vector<Eigen::VectorXd> X(P_);
-    for (int j = 0; j < P_; ++j) X[j] = z.segment(j * n_, n_);
-    return X;
-  }
   std::vector<Eigen::VectorXd> fine_orbit(const Eigen::VectorXd& z) const {
     const Eigen::MatrixXd Xf = fine(z);
     std::vector<Eigen::VectorXd> X(M_);
@@ -209,8 +207,17 @@ struct NewtonResult {
   std::string message;
 };
 
-/// Damped Newton / chord iteration on one grid (see BalanceTrim.hpp). z is updated in place.
-NewtonResult newton(Balance& b, Eigen::VectorXd& z, double tol, int max_iterations) {
+/// The Newton matrix of one grid, factorised in place (only its LU is used). Not movable once
+/// factorised: the LU refers to J.
+struct NewtonMatrix {
+  Eigen::MatrixXd J;
+  std::optional<Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>>> lu;
+};
+
+/// Damped Newton / chord iteration on one grid (see BalanceTrim.hpp). z is updated in place;
+/// a factorisation already in `nm` (same size) is used first, as a stale one.
+NewtonResult newton(Balance& b, Eigen::VectorXd& z, double tol, int max_iterations,
+                    NewtonMatrix& nm) {
   NewtonResult r;
   Sweep s;
   Eigen::VectorXd F, Ft, zt;
@@ -220,21 +227,22 @@ NewtonResult newton(Balance& b, Eigen::VectorXd& z, double tol, int max_iteratio
   }
   b.residual(z, s, F);
   double norm = F.cwiseAbs().maxCoeff();
-  // The Newton matrix is factorised in place (it is only used through its LU).
-  Eigen::MatrixXd J(b.size(), b.size());
-  std::optional<Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>>> lu;
-  bool fresh = false, have = false;
+  if (nm.J.rows() != b.size()) {
+    nm.lu.reset();
+    nm.J.resize(b.size(), b.size());
+  }
+  bool fresh = false, have = nm.lu.has_value();
   for (r.iterations = 0; r.iterations < max_iterations; ++r.iterations) {
     if (!have) {
-      if (!b.jacobian(z, J)) {
+      if (!b.jacobian(z, nm.J)) {
         r.message = "the right-hand side failed in a Jacobian sweep";
         break;
       }
-      lu.emplace(J);
+      nm.lu.emplace(nm.J);
       ++r.jacobians;
       have = fresh = true;
     }
-    const Eigen::VectorXd dz = lu->solve(-F);
+    const Eigen::VectorXd dz = nm.lu->solve(-F);
     if (!dz.allFinite()) {
       r.message = "singular Newton matrix";
       break;
@@ -280,6 +288,32 @@ NewtonResult newton(Balance& b, Eigen::VectorXd& z, double tol, int max_iteratio
   return r;
 }
 
+/// Aliasing error estimate of the solution z of `b`: the Newton step that the same equations
+/// with the finer oversampling of `finer` would take from z (rad, over the coordinates and
+/// the trim parameters). Returns +inf when the sweep fails.
+double aliasing_estimate(Balance& finer, const Eigen::VectorXd& z, NewtonMatrix& nm,
+                         const std::vector<StateInfo>& info) {
+  Sweep s;
+  if (!finer.sweep(z, s)) return std::numeric_limits<double>::infinity();
+  Eigen::VectorXd F;
+  finer.residual(z, s, F);
+  const Eigen::VectorXd dz = nm.lu->solve(-F);
+  const int n = static_cast<int>(info.size());
+  double e = 0.0;
+  for (int i = 0; i < dz.size(); ++i) {
+    const bool state = i < dz.size() - finer.parameters();
+    if (state && info[i % n].is_rate) continue;
+    e = std::max(e, std::abs(dz(i)) / (state ? info[i % n].scale : 1.0));
+  }
+  return e;
+}
+
+std::vector<Eigen::VectorXd> fourier_orbit(const Eigen::VectorXd& z, int P, int n) {
+  std::vector<Eigen::VectorXd> X(P);
+  for (int j = 0; j < P; ++j) X[j] = z.segment(j * n, n);
+  return X;
+}
+
 double truncation_estimate(const std::vector<Eigen::VectorXd>& X,
                            const std::vector<StateInfo>& info) {
   const TrigInterpolant f(X);
@@ -307,32 +341,45 @@ bool trim_rotor_balance(RotorModel& model, const TrimProblem& problem, const Rot
   std::vector<Eigen::VectorXd> X;  // current orbit (empty: start from rest)
   Eigen::VectorXd p = pack_parameters(u, in);
   NewtonResult nr;
-  double trunc = 0.0;
+  NewtonMatrix nm;
+  double trunc = 0.0, alias = 0.0;
+  int q = opt.balance_oversampling;
   int total_iterations = 0;
+  const int max_iterations =
+      opt.balance_max_iterations > 0 ? opt.balance_max_iterations : opt.max_iterations;
   std::ostringstream log;
   for (;;) {
     const FourierGrid grid = fourier_grid(H);
-    Balance b(model, problem, u, in, grid, opt.balance_oversampling);
-    Eigen::VectorXd z = Eigen::VectorXd::Zero(b.size());
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(grid.points * n + u.size());
     if (!X.empty()) {
       const auto Xr = resample(X, grid.points);
       for (int j = 0; j < grid.points; ++j) z.segment(j * n, n) = Xr[j];
     }
     z.tail(u.size()) = p;
-    nr = newton(b, z, opt.tolerance,
-                opt.balance_max_iterations > 0 ? opt.balance_max_iterations : opt.max_iterations);
-    total_iterations += nr.iterations;
-    log << "H=" << H << ": " << nr.message << " in " << nr.iterations << " iterations ("
-        << nr.jacobians << " Jacobians), residual " << nr.residual;
+    for (;;) {  // oversampling until the aliasing estimate meets the tolerance
+      Balance b(model, problem, u, in, grid, q);
+      nr = newton(b, z, opt.tolerance, max_iterations, nm);
+      total_iterations += nr.iterations;
+      log << "H=" << H << " q=" << q << ": " << nr.message << " in " << nr.iterations
+          << " iterations (" << nr.jacobians << " Jacobians), residual " << nr.residual;
+      if (!nr.converged) break;
+      Balance finer(model, problem, u, in, grid, 2 * q + 1);
+      alias = aliasing_estimate(finer, z, nm, model.states());
+      log << ", aliasing " << alias << " rad";
+      sol.balance_states = b.fine_orbit(z);
+      if (alias <= opt.aliasing_tolerance || 2 * q + 1 > kMaxOversampling) break;
+      q = 2 * q + 1;
+      log << "; ";
+    }
     if (!nr.converged) break;
-    X = b.orbit(z);
-    sol.balance_states = b.fine_orbit(z);
+    X = fourier_orbit(z, grid.points, n);
     p = z.tail(u.size());
     apply_parameters(u, p, in);
     trunc = truncation_estimate(X, model.states());
     log << ", truncation " << trunc << " rad";
     if (!adaptive || trunc <= opt.truncation_tolerance || 2 * H > kMaxHarmonics) break;
     H *= 2;
+    nm.lu.reset();
     log << "; ";
   }
 
@@ -346,7 +393,9 @@ bool trim_rotor_balance(RotorModel& model, const TrimProblem& problem, const Rot
     model.set_inputs(in);
     sol.inputs = in;
     sol.balance_harmonics = H;
+    sol.balance_oversampling = q;
     sol.truncation = trunc;
+    sol.aliasing = alias;
     sol.x0 = X.front();
     // Loads at the output azimuths from the interpolated orbit.
     const int K = samples_per_rev(opt.samples, model.config().blades);
@@ -363,7 +412,7 @@ bool trim_rotor_balance(RotorModel& model, const TrimProblem& problem, const Rot
     sol.performance = performance(model, S);
     // The collocation means replace the sampled ones (they are what the residuals met).
     const FourierGrid grid = fourier_grid(H);
-    Balance b(model, problem, u, in, grid, opt.balance_oversampling);
+    Balance b(model, problem, u, in, grid, q);
     Eigen::VectorXd z(b.size());
     for (int j = 0; j < grid.points; ++j) z.segment(j * n, n) = X[j];
     z.tail(u.size()) = p;

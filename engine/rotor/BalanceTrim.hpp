@@ -33,10 +33,13 @@ namespace rotorsweep::rotor {
 bool trim_rotor_balance(RotorModel& model, const TrimProblem& problem, const RotorInputs& guess,
                         const TrimOptions& options, TrimSolution& out);
 
-/// Jacobians df/dx at the collocation points of a harmonic-balance orbit (central
-/// differences, steps fd_eps times the state scales), for Floquet analysis with
-/// sampled_monodromy(). The model's inputs must be the trimmed ones. Throws PhysicsError when
-/// the right-hand side fails.
+/// Jacobians df/dx at the azimuths psi_j = 2 pi j / M of a harmonic-balance orbit (its fine
+/// grid, TrimSolution::balance_states), for Floquet analysis with sampled_monodromy*():
+/// central differences, steps fd_eps times the state scales (2 n right-hand sides per
+/// azimuth; forward differences at the optimal step would halve that, but their roundoff,
+/// ~1e-8 relative, breaks Liouville's det Phi = exp(T mean trace A) at the 1e-7 level). The
+/// model's inputs must be the trimmed ones. Throws PhysicsError when the right-hand side
+/// fails.
 std::vector<Eigen::MatrixXd> orbit_jacobians(RotorModel& model,
                                              const std::vector<Eigen::VectorXd>& orbit,
                                              double fd_eps);

@@ -38,6 +38,7 @@ struct TrimOptions {
   int balance_harmonics = 0;           ///< harmonics H of the balance; 0 = adaptive (16, 32, 64)
   double truncation_tolerance = 1e-7;  ///< adaptive balance: bound on the dropped harmonics, rad
   int balance_oversampling = 3;        ///< fine-grid points per collocation point (odd, >= 1)
+  double aliasing_tolerance = 1e-6;    ///< balance: oversampling grows (q -> 2q + 1) above it, rad
   int balance_max_iterations = 0;      ///< Newton iterations of the balance; 0 = max_iterations
   IntegratorOptions integ;
   double tolerance = 1e-8;  ///< residual max-norm (rad, rad per rev, CT)
@@ -56,7 +57,9 @@ struct TrimSolution {
   double periodicity_defect = 0.0;  ///< shooting: max |x(2 pi) - x(0)|
   std::string method = "shooting";  ///< "shooting" or "harmonic_balance"
   int balance_harmonics = 0;        ///< harmonic balance: H
+  int balance_oversampling = 0;     ///< harmonic balance: final oversampling q
   double truncation = 0.0;          ///< harmonic balance: truncation estimate, rad
+  double aliasing = 0.0;            ///< harmonic balance: aliasing estimate, rad
   /// Harmonic balance: the orbit on the fine (oversampled) grid, psi_j = 2 pi j / M.
   std::vector<Eigen::VectorXd> balance_states;
   Summary summary;

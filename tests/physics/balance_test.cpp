@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/jobs/JobSpec.hpp"
 #include "engine/rotor/RotorTrim.hpp"
@@ -56,8 +57,12 @@ TEST(HarmonicBalance, AgreesWithShootingOnTheSoftInplaneRotor) {
   ASSERT_EQ(hb.at("trim").at("method"), "harmonic_balance");
   EXPECT_EQ(hb.at("trim").at("harmonic_balance").at("harmonics"), 16);
   const Errors e3 = errors(hb, ref);
-  const Errors e1 = errors(run_ok(with_numerics(spec, {{"balance_oversampling", 1}})), ref);
-  const Errors e7 = errors(run_ok(with_numerics(spec, {{"balance_oversampling", 7}})), ref);
+  // Fixed oversampling (the aliasing tolerance out of the way) to see the convergence in q.
+  auto fixed_q = [&](int q) {
+    return with_numerics(spec, {{"balance_oversampling", q}, {"aliasing_tolerance", 1e-2}});
+  };
+  const Errors e1 = errors(run_ok(fixed_q(1)), ref);
+  const Errors e7 = errors(run_ok(fixed_q(7)), ref);
   // Measured: q = 1: controls 2.1e-4 deg, sigma_lag 1.0e-5; q = 3: 2.4e-6, 1.3e-6;
   // q = 7: 4.6e-7, 6.4e-8.
   EXPECT_LT(e3.controls, 1e-5);
@@ -77,12 +82,14 @@ TEST(HarmonicBalance, AgreesWithShootingOnTheSoftInplaneRotor) {
 // output azimuths agree with the shooting solution's to 2e-4 of each history's range
 // (measured: flap 3e-6 of 4.7 deg, lag 1.8e-5 of 0.26 deg, torsion 1.4e-6 of 0.03 deg). The
 // lag is the most sensitive: with 0.2 % critical damping it responds most to the aliasing
-// error of the in-plane loads.
+// error of the in-plane loads. The reported aliasing estimate is a faithful measure of that
+// error: within a factor 3 of the largest difference (rad).
 TEST(HarmonicBalance, ResponseHistoriesMatchTimeIntegration) {
   auto spec = load_example("soft_inplane_mu03.job.json");
   spec["analysis"] = "response";
   const auto hb = run_ok(spec);
   const auto ref = run_ok(with_numerics(spec, {{"periodic_method", "shooting"}}));
+  double largest = 0.0;  // rad
   for (const char* dof : {"flap", "lag", "torsion"}) {
     const auto& a = hb.at("response").at("tip").at(dof);
     const auto& b = ref.at("response").at("tip").at(dof);
@@ -94,7 +101,11 @@ TEST(HarmonicBalance, ResponseHistoriesMatchTimeIntegration) {
       hi = std::max(hi, b[k].get<double>());
     }
     EXPECT_LT(worst, 2e-4 * (hi - lo)) << dof << " (deg), range " << hi - lo;
+    largest = std::max(largest, worst * std::numbers::pi / 180.0);
   }
+  const double estimate = hb.at("trim").at("harmonic_balance").at("aliasing").get<double>();
+  EXPECT_GT(estimate, largest / 3.0);
+  EXPECT_LT(estimate, largest * 3.0);
 }
 
 // With smooth coefficients (the textbook flap equation: small angles, no reverse flow) the
