@@ -16,7 +16,7 @@ class Database {
  public:
   /// How to open.
   enum class Mode {
-    read_write,  ///< create if missing; WAL journal, synchronous=NORMAL, foreign keys on
+    read_write,  ///< create if missing (16 KiB pages); WAL, synchronous=NORMAL, foreign keys on
     read_only,   ///< SQLITE_OPEN_READONLY: any write fails
   };
 

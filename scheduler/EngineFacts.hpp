@@ -1,7 +1,7 @@
 #pragma once
 /// \file EngineFacts.hpp
 /// The build and library facts of a job kind, flattened once per sweep into the texts the
-/// provenance table stores (so the writer thread only binds strings).
+/// builds table stores (so the writer thread only binds strings, once per build).
 
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,7 +10,7 @@
 
 namespace rotorsweep::sched {
 
-/// Provenance columns taken from a kind's info JSON.
+/// Columns of the builds table taken from a kind's info JSON.
 struct EngineFacts {
   std::string version;
   std::string git_commit;
@@ -22,6 +22,8 @@ struct EngineFacts {
   std::string sundials_version;
   std::string nlohmann_json_version;
   std::string info_json;  ///< the whole info JSON as text
+
+  bool operator==(const EngineFacts&) const = default;
 
   /// Flattens an info JSON {version, git_commit, git_dirty, compiler, cxx_flags, build_type,
   /// libraries {eigen, sundials, nlohmann_json}}; missing members give "".

@@ -25,7 +25,7 @@ struct JobRecord {
   std::string result;         ///< result JSON text, /summary/wall_s removed
   // Provenance.
   std::int64_t run_id = 0;
-  std::shared_ptr<const EngineFacts> engine;  ///< the kind's facts (null: unknown)
+  std::shared_ptr<const EngineFacts> engine;  ///< the kind's facts (null: unknown): a builds row
   std::string host;
   int workers = 1;
   int omp_threads = 1;

@@ -11,7 +11,36 @@
 #include "scheduler/SystemFacts.hpp"
 
 namespace rotorsweep::sched {
-namespace {}  // namespace
+namespace {
+
+/// Binds the text, or NULL when it is empty.
+void bind_text_or_null(Statement& st, int i, std::string_view text) {
+  if (text.empty()) {
+    st.bind_null(i);
+  } else {
+    st.bind(i, text);
+  }
+}
+
+/// Binds the record's error message, NULL for an ok job.
+void bind_error(Statement& st, int i, const JobRecord& r) {
+  if (r.status == "ok") {
+    st.bind_null(i);
+  } else {
+    st.bind(i, r.error);
+  }
+}
+
+/// Binds a row id, or NULL when it is not positive (none).
+void bind_id_or_null(Statement& st, int i, std::int64_t id) {
+  if (id > 0) {
+    st.bind(i, id);
+  } else {
+    st.bind_null(i);
+  }
+}
+
+}  // namespace
 
 std::string study_view_name(const std::string& study_name) {
   std::string out = "study_";
@@ -62,6 +91,7 @@ void Store::commit() {
 void Store::rollback() noexcept {
   if (db_ && in_transaction_) sqlite3_exec(db_->handle(), "ROLLBACK", nullptr, nullptr, nullptr);
   in_transaction_ = false;
+  known_builds_.clear();  // a builds row inserted in the transaction is gone
 }
 
 std::int64_t Store::insert_run(const RunRecord& run) {
@@ -189,84 +219,123 @@ std::int64_t Store::save_study(const Study& study, const std::vector<PointKey>& 
 
 bool Store::record_job(const JobRecord& r, bool force) {
   const std::string now = r.ended_at.empty() ? now_iso8601_utc() : r.ended_at;
-  Statement& job = cached(
-      upsert_job_,
+  // A new key is inserted; a stored one is updated unless it is ok (and not forced). Two
+  // statements rather than one upsert with RETURNING, which builds a temporary table per row.
+  Statement& insert = cached(
+      insert_job_,
       "INSERT INTO jobs(job_key, kind, analysis, model_version, spec, spec_hash, status, error, "
       "attempts, first_run_id, last_run_id, created_at, updated_at) "
       "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?10, ?11, ?11) "
-      "ON CONFLICT(job_key) DO UPDATE SET status = excluded.status, error = excluded.error, "
-      "attempts = jobs.attempts + excluded.attempts, last_run_id = excluded.last_run_id, "
-      "updated_at = excluded.updated_at WHERE jobs.status <> 'ok' OR ?12 RETURNING job_id");
-  job.bind(1, r.key).bind(2, r.kind);
-  if (r.analysis.empty()) {
-    job.bind_null(3);
+      "ON CONFLICT(job_key) DO NOTHING");
+  insert.bind(1, r.key).bind(2, r.kind);
+  bind_text_or_null(insert, 3, r.analysis);
+  insert.bind(4, r.model_version).bind(5, r.spec);
+  if (r.spec_hash.empty()) {
+    insert.bind(6, Sha256::hex(r.spec));
   } else {
-    job.bind(3, r.analysis);
+    insert.bind(6, r.spec_hash);
   }
-  job.bind(4, r.model_version).bind(5, r.spec).bind(6, Sha256::hex(r.spec)).bind(7, r.status);
-  if (r.status == "ok") {
-    job.bind_null(8);
+  insert.bind(7, r.status);
+  bind_error(insert, 8, r);
+  insert.bind(9, r.attempts);
+  bind_id_or_null(insert, 10, r.run_id);
+  insert.bind(11, now);
+  insert.run();
+  std::int64_t job_id = 0;
+  if (db_->changes() == 1) {
+    job_id = sqlite3_last_insert_rowid(db_->handle());
   } else {
-    job.bind(8, r.error);
+    Statement& update = cached(
+        update_job_,
+        "UPDATE jobs SET status = ?2, error = ?3, attempts = attempts + ?4, last_run_id = ?5, "
+        "updated_at = ?6 WHERE job_key = ?1 AND (status <> 'ok' OR ?7) RETURNING job_id");
+    update.bind(1, r.key).bind(2, r.status);
+    bind_error(update, 3, r);
+    update.bind(4, r.attempts);
+    bind_id_or_null(update, 5, r.run_id);
+    update.bind(6, now).bind(7, force ? 1 : 0);
+    if (!update.step()) return false;  // already ok (another run finished it first)
+    job_id = update.column_int(0);
+    update.run();
   }
-  job.bind(9, r.attempts).bind(11, now).bind(12, force ? 1 : 0);
-  if (r.run_id > 0) {
-    job.bind(10, r.run_id);
-  } else {
-    job.bind_null(10);
-  }
-  if (!job.step()) return false;  // already ok (another run finished it first)
-  const std::int64_t job_id = job.column_int(0);
-  job.run();
 
-  Statement& res = cached(
-      upsert_result_, "INSERT OR REPLACE INTO results(job_id, job_key, result) VALUES(?, ?, ?)");
+  // Upserts rather than INSERT OR REPLACE: a REPLACE may delete a row, which with foreign
+  // keys on makes every insert a multi-row write with a statement journal (3x slower).
+  Statement& res =
+      cached(upsert_result_,
+             "INSERT INTO results(job_id, job_key, result) VALUES(?, ?, ?) ON CONFLICT(job_id) "
+             "DO UPDATE SET job_key = excluded.job_key, result = excluded.result");
   res.bind(1, job_id).bind(2, r.key).bind(3, r.result).run();
 
   Statement& prov = cached(
       upsert_provenance_,
-      "INSERT OR REPLACE INTO provenance(job_id, job_key, run_id, engine_version, model_version, "
-      "git_commit, git_dirty, compiler, cxx_flags, build_type, eigen_version, sundials_version, "
-      "sqlite_version, nlohmann_json_version, host, workers, omp_threads, started_at, ended_at, "
-      "wall_s, cpu_s, solver_wall_s, solver_summary, engine_info) "
-      "VALUES(?24,?1,?2,?3,?4,?5,?6,?7,?8,?9,?10,?11,?12,?13,?14,?15,?16,?17,?18,?19,?20,?21,?22,"
-      "?23)");
-  static const EngineFacts kUnknown{};
-  const EngineFacts& e = r.engine ? *r.engine : kUnknown;
-  prov.bind(24, job_id).bind(1, r.key).bind(3, e.version);
-  if (r.run_id > 0) {
-    prov.bind(2, r.run_id);
-  } else {
-    prov.bind_null(2);
-  }
-  prov.bind(4, r.model_version).bind(5, e.git_commit);
-  if (e.git_dirty) {
-    prov.bind(6, *e.git_dirty);
-  } else {
-    prov.bind_null(6);
-  }
-  prov.bind(7, e.compiler).bind(8, e.cxx_flags).bind(9, e.build_type).bind(10, e.eigen_version);
-  prov.bind(11, e.sundials_version).bind(12, sqlite3_libversion());
-  prov.bind(13, e.nlohmann_json_version).bind(14, r.host).bind(15, r.workers);
-  prov.bind(16, r.omp_threads).bind(17, r.started_at).bind(18, r.ended_at).bind(19, r.wall_s);
-  prov.bind(20, r.cpu_s);
+      "INSERT INTO job_provenance(job_id, run_id, build_id, omp_threads, started_at, ended_at, "
+      "wall_s, cpu_s, solver_wall_s, solver_summary) VALUES(?,?,?,?,?,?,?,?,?,?) "
+      "ON CONFLICT(job_id) DO UPDATE SET run_id = excluded.run_id, build_id = excluded.build_id, "
+      "omp_threads = excluded.omp_threads, started_at = excluded.started_at, "
+      "ended_at = excluded.ended_at, wall_s = excluded.wall_s, cpu_s = excluded.cpu_s, "
+      "solver_wall_s = excluded.solver_wall_s, solver_summary = excluded.solver_summary");
+  prov.bind(1, job_id);
+  bind_id_or_null(prov, 2, r.run_id);
+  prov.bind(3, build_id(r)).bind(4, r.omp_threads).bind(5, r.started_at).bind(6, r.ended_at);
+  prov.bind(7, r.wall_s).bind(8, r.cpu_s);
   if (r.solver_wall_s >= 0) {
-    prov.bind(21, r.solver_wall_s);
+    prov.bind(9, r.solver_wall_s);
   } else {
-    prov.bind_null(21);
+    prov.bind_null(9);
   }
-  if (r.solver_summary.empty()) {
-    prov.bind_null(22);
-  } else {
-    prov.bind(22, r.solver_summary);
-  }
-  if (e.info_json.empty()) {
-    prov.bind_null(23);
-  } else {
-    prov.bind(23, e.info_json);
-  }
+  bind_text_or_null(prov, 10, r.solver_summary);
   prov.run();
   return true;
+}
+
+std::int64_t Store::build_id(const JobRecord& r) {
+  const auto same = [&](const KnownBuild& b) {
+    const bool same_engine =
+        b.engine == r.engine || (b.engine && r.engine && *b.engine == *r.engine);
+    return same_engine && b.model_version == r.model_version && b.host == r.host &&
+           b.workers == r.workers;
+  };
+  for (const KnownBuild& b : known_builds_) {
+    if (same(b)) return b.build_id;
+  }
+  const EngineFacts unknown;
+  const EngineFacts& e = r.engine ? *r.engine : unknown;
+  // Binds ?1..?14 in the column order of builds (and of its unique index).
+  const auto bind_facts = [&](Statement& st) {
+    st.bind(1, e.version).bind(2, r.model_version).bind(3, e.git_commit);
+    if (e.git_dirty) {
+      st.bind(4, *e.git_dirty);
+    } else {
+      st.bind_null(4);
+    }
+    st.bind(5, e.compiler).bind(6, e.cxx_flags).bind(7, e.build_type).bind(8, e.eigen_version);
+    st.bind(9, e.sundials_version).bind(10, sqlite3_libversion());
+    st.bind(11, e.nlohmann_json_version).bind(12, r.host).bind(13, r.workers);
+    bind_text_or_null(st, 14, e.info_json);
+  };
+  constexpr const char* kFacts =
+      "engine_version, model_version, git_commit, git_dirty, compiler, cxx_flags, build_type, "
+      "eigen_version, sundials_version, sqlite_version, nlohmann_json_version, host, workers, "
+      "engine_info";
+  Statement find =
+      db_->prepare(std::string("SELECT build_id FROM builds WHERE json_array(") + kFacts +
+                   ") = json_array(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, "
+                   "?10, ?11, ?12, ?13, ?14)");
+  bind_facts(find);
+  std::int64_t id = 0;
+  if (find.step()) {
+    id = find.column_int(0);
+  } else {
+    Statement insert = db_->prepare(std::string("INSERT INTO builds(") + kFacts +
+                                    ") VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, "
+                                    "?13, ?14)");
+    bind_facts(insert);
+    insert.run();
+    id = sqlite3_last_insert_rowid(db_->handle());
+  }
+  known_builds_.push_back({r.engine, r.model_version, r.host, r.workers, id});
+  return id;
 }
 
 std::optional<CachedJob> Store::find_job(const std::string& key) {

@@ -98,12 +98,26 @@ class Store {
                                     const std::string& view_name);
 
  private:
+  /// A builds row this connection found or wrote, and the facts it holds.
+  struct KnownBuild {
+    std::shared_ptr<const EngineFacts> engine;  ///< null: unknown facts
+    std::string model_version;
+    std::string host;
+    int workers = 0;
+    std::int64_t build_id = 0;
+  };
+
   explicit Store(std::unique_ptr<Database> db);
   Statement& cached(std::unique_ptr<Statement>& slot, const char* sql);
+  /// The builds row of the record's build facts, found or inserted once per distinct set
+  /// (then remembered until a rollback, which may have undone the insert).
+  std::int64_t build_id(const JobRecord& record);
 
   std::unique_ptr<Database> db_;
   bool in_transaction_ = false;
-  std::unique_ptr<Statement> upsert_job_;
+  std::vector<KnownBuild> known_builds_;
+  std::unique_ptr<Statement> insert_job_;
+  std::unique_ptr<Statement> update_job_;
   std::unique_ptr<Statement> upsert_result_;
   std::unique_ptr<Statement> upsert_provenance_;
   std::unique_ptr<Statement> find_job_;

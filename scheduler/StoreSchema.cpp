@@ -131,8 +131,92 @@ LEFT JOIN jobs j ON j.job_key = sp.job_key
 LEFT JOIN provenance p ON p.job_id = j.job_id;
 )sql";
 
-constexpr std::array<Migration, 1> kMigrations = {{
+// Version 2: the build facts that every provenance row repeated move to `builds` (one row
+// per distinct set), the per-job facts to `job_provenance`; `provenance` becomes a view with
+// the version-1 columns, so queries written for version 1 keep working.
+constexpr const char* kVersion2 = R"sql(
+CREATE TABLE builds (                -- one row per distinct set of build, engine and host facts
+  build_id         INTEGER PRIMARY KEY,
+  engine_version   TEXT,
+  model_version    TEXT,             -- the job kind's model version
+  git_commit       TEXT,
+  git_dirty        INTEGER,          -- 1 if built from a modified tree
+  compiler         TEXT,
+  cxx_flags        TEXT,
+  build_type       TEXT,
+  eigen_version    TEXT,
+  sundials_version TEXT,
+  sqlite_version   TEXT,             -- sqlite3_libversion() of the writer
+  nlohmann_json_version TEXT,
+  host             TEXT,
+  workers          INTEGER,          -- -j of the run
+  engine_info      TEXT              -- JSON as given by the job kind
+);
+CREATE UNIQUE INDEX builds_by_facts ON builds(  -- each set of facts once (NULLs equal)
+  json_array(engine_version, model_version, git_commit, git_dirty, compiler, cxx_flags,
+             build_type, eigen_version, sundials_version, sqlite_version,
+             nlohmann_json_version, host, workers, engine_info));
+
+CREATE TABLE job_provenance (        -- where the stored result came from: the per-job facts
+  job_id         INTEGER PRIMARY KEY REFERENCES jobs(job_id) ON DELETE CASCADE,
+  run_id         INTEGER REFERENCES runs(run_id),
+  build_id       INTEGER NOT NULL REFERENCES builds(build_id),
+  omp_threads    INTEGER,            -- OpenMP threads the job was allowed
+  started_at     TEXT,               -- ISO 8601 UTC
+  ended_at       TEXT,
+  wall_s         REAL,               -- wall-clock seconds of run(), scheduler-measured
+  cpu_s          REAL,               -- CPU seconds of the worker thread (not OpenMP helpers)
+  solver_wall_s  REAL,               -- /summary/wall_s as the job reported it
+  solver_summary TEXT                -- JSON /summary of the result (with wall_s)
+);
+
+INSERT INTO builds(engine_version, model_version, git_commit, git_dirty, compiler, cxx_flags,
+                   build_type, eigen_version, sundials_version, sqlite_version,
+                   nlohmann_json_version, host, workers, engine_info)
+SELECT DISTINCT engine_version, model_version, git_commit, git_dirty, compiler, cxx_flags,
+       build_type, eigen_version, sundials_version, sqlite_version, nlohmann_json_version,
+       host, workers, engine_info
+FROM provenance;
+
+INSERT INTO job_provenance(job_id, run_id, build_id, omp_threads, started_at, ended_at, wall_s,
+                           cpu_s, solver_wall_s, solver_summary)
+SELECT p.job_id, p.run_id, b.build_id, p.omp_threads, p.started_at, p.ended_at, p.wall_s,
+       p.cpu_s, p.solver_wall_s, p.solver_summary
+FROM provenance p
+JOIN builds b ON b.engine_version IS p.engine_version AND b.model_version IS p.model_version
+  AND b.git_commit IS p.git_commit AND b.git_dirty IS p.git_dirty AND b.compiler IS p.compiler
+  AND b.cxx_flags IS p.cxx_flags AND b.build_type IS p.build_type
+  AND b.eigen_version IS p.eigen_version AND b.sundials_version IS p.sundials_version
+  AND b.sqlite_version IS p.sqlite_version
+  AND b.nlohmann_json_version IS p.nlohmann_json_version AND b.host IS p.host
+  AND b.workers IS p.workers AND b.engine_info IS p.engine_info;
+
+DROP VIEW study_jobs;
+DROP TABLE provenance;
+
+CREATE VIEW provenance AS            -- the version-1 provenance table: job facts + build facts
+SELECT p.job_id, j.job_key, p.run_id, b.engine_version, b.model_version, b.git_commit,
+       b.git_dirty, b.compiler, b.cxx_flags, b.build_type, b.eigen_version, b.sundials_version,
+       b.sqlite_version, b.nlohmann_json_version, b.host, b.workers, p.omp_threads,
+       p.started_at, p.ended_at, p.wall_s, p.cpu_s, p.solver_wall_s, p.solver_summary,
+       b.engine_info
+FROM job_provenance p                -- CROSS JOIN: p is the outer loop, so rows come in job_id
+CROSS JOIN jobs j ON j.job_id = p.job_id  -- order, as from the version-1 table
+CROSS JOIN builds b ON b.build_id = p.build_id;
+
+CREATE VIEW study_jobs AS            -- every point of every study with its job's state
+SELECT s.name AS study, sp.point_index, sp.axis_values, sp.job_key,
+       j.kind, j.analysis, COALESCE(j.status, 'pending') AS status, j.error, j.attempts,
+       p.wall_s, p.cpu_s, p.run_id, p.ended_at
+FROM study_points sp
+JOIN studies s ON s.study_id = sp.study_id
+LEFT JOIN jobs j ON j.job_key = sp.job_key
+LEFT JOIN job_provenance p ON p.job_id = j.job_id;
+)sql";
+
+constexpr std::array<Migration, 2> kMigrations = {{
     {1, "initial store: runs, studies, study_points, jobs, results, provenance", kVersion1},
+    {2, "build facts once per build: builds, job_provenance, provenance as a view", kVersion2},
 }};
 
 int user_version(Database& db) {
@@ -155,14 +239,14 @@ void check_store_readable(Database& db) {
   }
 }
 
-void migrate_store(Database& db) {
-  if (user_version(db) == latest_store_schema_version()) return;
+void migrate_store(Database& db, int target) {
+  if (user_version(db) == target) return;
   db.exec("BEGIN IMMEDIATE");
   try {
     const int current = user_version(db);  // re-read under the write lock
     if (current > latest_store_schema_version()) check_store_readable(db);
     for (const Migration& m : kMigrations) {
-      if (m.version <= current) continue;
+      if (m.version <= current || m.version > target) continue;
       db.exec(m.sql);
       Statement st = db.prepare(
           "INSERT INTO schema_migrations(version, description, applied_at) "

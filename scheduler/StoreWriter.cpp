@@ -2,6 +2,7 @@
 #include "scheduler/StoreWriter.hpp"
 
 #include <chrono>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -15,12 +16,13 @@ StoreWriter::StoreWriter(const std::string& path, bool force, std::size_t max_ba
 StoreWriter::~StoreWriter() { stop(); }
 
 void StoreWriter::submit(JobRecord record) {
+  auto item = std::make_unique<JobRecord>(std::move(record));  // allocated outside the lock
   bool was_empty = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stopping_) throw std::logic_error("StoreWriter::submit after stop");
     was_empty = queue_.empty();
-    queue_.emplace_back(std::move(record));
+    queue_.emplace_back(std::move(item));
     ++submitted_;
   }
   if (was_empty) wake_.notify_one();  // a non-empty queue is drained without being told
@@ -75,7 +77,7 @@ std::optional<std::string> StoreWriter::error() const {
 }
 
 void StoreWriter::loop() {
-  std::vector<Item> batch;
+  std::vector<Item> items;
   while (true) {
     {
       std::unique_lock<std::mutex> lock(mutex_);
@@ -83,79 +85,87 @@ void StoreWriter::loop() {
       if (queue_.empty()) return;  // stopping and drained
       // Coalesce: give a trickle of records 1 ms to become a batch (one transaction, one
       // wake-up) instead of a transaction each.
-      if (!stopping_ && queue_.size() < 64 && std::holds_alternative<JobRecord>(queue_.front())) {
+      if (!stopping_ && queue_.size() < 64 && std::holds_alternative<Record>(queue_.front())) {
         wake_.wait_for(lock, std::chrono::milliseconds(1), [&] { return stopping_; });
       }
-      // Records are batched together; a task gets a transaction of its own.
-      while (!queue_.empty() && batch.size() < max_batch_) {
-        const bool is_task = std::holds_alternative<Task>(queue_.front());
-        if (is_task && !batch.empty()) break;
-        batch.push_back(std::move(queue_.front()));
-        queue_.pop_front();
-        if (is_task) break;
-      }
+      items.swap(queue_);  // everything queued, without moving records under the lock
     }
-    std::uint64_t records = 0;
-    std::uint64_t skipped = 0;
-    bool ok = true;
-    std::exception_ptr failure;
-    bool have_error = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      have_error = error_.has_value();
-    }
-    if (have_error) {
-      ok = false;  // after a write error nothing more is written; waiters are released
-      failure = std::make_exception_ptr(std::runtime_error("store writer stopped: earlier error"));
-    } else {
-      try {
-        store_.begin_immediate();
-        for (Item& item : batch) {
-          if (auto* record = std::get_if<JobRecord>(&item)) {
-            if (!store_.record_job(*record, force_)) ++skipped;
-            ++records;
-          } else {
-            std::get<Task>(item).fn(store_);
-          }
-        }
-        store_.commit();
-      } catch (...) {
-        store_.rollback();
-        failure = std::current_exception();
-        ok = false;
-        try {
-          throw;
-        } catch (const std::exception& e) {
-          // A task's own failure is reported to its caller; a record failure stops writing.
-          if (!std::holds_alternative<Task>(batch.front())) {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (!error_) error_ = e.what();
-            failed_ = true;
-          }
+    // Consecutive records share a transaction (up to max_batch_); a task gets its own.
+    for (std::size_t begin = 0; begin < items.size();) {
+      std::size_t end = begin + 1;
+      if (std::holds_alternative<Record>(items[begin])) {
+        while (end < items.size() && end - begin < max_batch_ &&
+               std::holds_alternative<Record>(items[end])) {
+          ++end;
         }
       }
+      write(std::span<Item>(items).subspan(begin, end - begin));
+      begin = end;
     }
-    for (Item& item : batch) {
-      if (auto* task = std::get_if<Task>(&item)) {
-        if (ok) {
-          task->done->set_value();
-        } else {
-          task->done->set_exception(failure);
-        }
-      }
-    }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      processed_ += batch.size();
-      if (ok) {
-        committed_records_ += records;
-        skipped_ += skipped;
-        ++transactions_;
-      }
-    }
-    batch.clear();
-    progressed_.notify_all();
+    items.clear();
   }
+}
+
+void StoreWriter::write(std::span<Item> batch) {
+  std::uint64_t records = 0;
+  std::uint64_t skipped = 0;
+  bool ok = true;
+  std::exception_ptr failure;
+  bool have_error = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    have_error = error_.has_value();
+  }
+  if (have_error) {
+    ok = false;  // after a write error nothing more is written; waiters are released
+    failure = std::make_exception_ptr(std::runtime_error("store writer stopped: earlier error"));
+  } else {
+    try {
+      store_.begin_immediate();
+      for (Item& item : batch) {
+        if (auto* record = std::get_if<Record>(&item)) {
+          if (!store_.record_job(**record, force_)) ++skipped;
+          ++records;
+        } else {
+          std::get<Task>(item).fn(store_);
+        }
+      }
+      store_.commit();
+    } catch (...) {
+      store_.rollback();
+      failure = std::current_exception();
+      ok = false;
+      try {
+        throw;
+      } catch (const std::exception& e) {
+        // A task's own failure is reported to its caller; a record failure stops writing.
+        if (!std::holds_alternative<Task>(batch.front())) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (!error_) error_ = e.what();
+          failed_ = true;
+        }
+      }
+    }
+  }
+  for (Item& item : batch) {
+    if (auto* task = std::get_if<Task>(&item)) {
+      if (ok) {
+        task->done->set_value();
+      } else {
+        task->done->set_exception(failure);
+      }
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    processed_ += batch.size();
+    if (ok) {
+      committed_records_ += records;
+      skipped_ += skipped;
+      ++transactions_;
+    }
+  }
+  progressed_.notify_all();
 }
 
 }  // namespace rotorsweep::sched

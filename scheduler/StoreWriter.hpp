@@ -7,14 +7,16 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <future>
+#include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <thread>
 #include <variant>
+#include <vector>
 
 #include "scheduler/JobRecord.hpp"
 #include "scheduler/Store.hpp"
@@ -65,9 +67,12 @@ class StoreWriter {
     std::function<void(Store&)> fn;
     std::shared_ptr<std::promise<void>> done;
   };
-  using Item = std::variant<JobRecord, Task>;
+  using Record = std::unique_ptr<JobRecord>;  ///< keeps queue entries small: cheap to grow
+  using Item = std::variant<Record, Task>;
 
   void loop();
+  /// Writes `batch` (records, or one task) in one transaction and counts it.
+  void write(std::span<Item> batch);
 
   Store store_;
   bool force_;
@@ -75,7 +80,7 @@ class StoreWriter {
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable progressed_;
-  std::deque<Item> queue_;
+  std::vector<Item> queue_;  ///< swapped out whole by the writer thread
   std::uint64_t submitted_ = 0;
   std::uint64_t processed_ = 0;  ///< items (records and tasks) taken care of
   std::uint64_t committed_records_ = 0;

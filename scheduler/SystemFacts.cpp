@@ -5,8 +5,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <iterator>
 #include <thread>
@@ -14,16 +12,27 @@
 namespace rotorsweep::sched {
 
 std::string iso8601_utc(std::chrono::system_clock::time_point t) {
-  const auto ms =
-      std::chrono::duration_cast<std::chrono::milliseconds>(t.time_since_epoch()).count();
-  const std::time_t seconds = static_cast<std::time_t>(ms / 1000);
-  std::tm tm{};
-  gmtime_r(&seconds, &tm);
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900,
-                tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec,
-                static_cast<int>(ms % 1000));
-  return buf;
+  using namespace std::chrono;
+  // Digits written by hand: gmtime_r (which takes the time-zone lock) and snprintf cost about
+  // a microsecond, and every job records two time stamps.
+  const auto ms = floor<milliseconds>(t);
+  const auto day = floor<days>(ms);
+  const year_month_day date{day};
+  const hh_mm_ss<milliseconds> time{ms - day};
+  char text[] = "0000-00-00T00:00:00.000Z";
+  const auto put = [&text](int at, int width, long long value) {
+    for (int i = at + width - 1; i >= at; --i, value /= 10) {
+      text[i] = static_cast<char>('0' + value % 10);
+    }
+  };
+  put(0, 4, static_cast<int>(date.year()));
+  put(5, 2, static_cast<unsigned>(date.month()));
+  put(8, 2, static_cast<unsigned>(date.day()));
+  put(11, 2, time.hours().count());
+  put(14, 2, time.minutes().count());
+  put(17, 2, time.seconds().count());
+  put(20, 3, time.subseconds().count());
+  return std::string(text, sizeof text - 1);
 }
 
 std::string now_iso8601_utc() { return iso8601_utc(std::chrono::system_clock::now()); }

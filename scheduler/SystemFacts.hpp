@@ -7,7 +7,7 @@
 
 namespace rotorsweep::sched {
 
-/// ISO 8601 UTC with milliseconds, e.g. "2026-12-14T16:54:42.123Z".
+/// ISO 8601 UTC with milliseconds, e.g. "2026-12-14T16:54:42.123Z" (years 0 to 9999).
 std::string iso8601_utc(std::chrono::system_clock::time_point t);
 
 /// iso8601_utc(now).

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scheduler/StoreSchema.hpp"
 #include "study_subprocess.hpp"
 
 namespace rotorsweep::study_test {
@@ -153,8 +154,9 @@ TEST(StudyCli, StockSqliteClientSeesSelfExplanatoryTables) {
   ASSERT_EQ(w.run({"run", w.write("a.json", sleep_study("cli", 2, 0)), "--db", db}).code, 0);
   Child tables({"/usr/bin/sqlite3", db, ".tables"}, w.path("t.out"), w.path("t.err"), "");
   ASSERT_EQ(tables.wait(), 0);
-  for (const char* t : {"runs", "studies", "study_points", "jobs", "results", "provenance",
-                        "schema_migrations", "study_jobs", "study_cli"}) {
+  for (const char* t :
+       {"runs", "studies", "study_points", "jobs", "results", "builds", "job_provenance",
+        "provenance", "schema_migrations", "study_jobs", "study_cli"}) {
     EXPECT_TRUE(contains(tables.out(), t)) << t << " missing in " << tables.out();
   }
   Child view({"/usr/bin/sqlite3", "-header", "-csv", db, "SELECT * FROM study_cli ORDER BY 1"},
@@ -165,7 +167,7 @@ TEST(StudyCli, StockSqliteClientSeesSelfExplanatoryTables) {
   Child check({"/usr/bin/sqlite3", db, "PRAGMA integrity_check; PRAGMA user_version;"},
               w.path("c.out"), w.path("c.err"), "");
   ASSERT_EQ(check.wait(), 0);
-  EXPECT_EQ(check.out(), "ok\n1\n");
+  EXPECT_EQ(check.out(), "ok\n" + std::to_string(sched::latest_store_schema_version()) + "\n");
 }
 
 TEST(StudyCli, OneAndTwoWorkersStoreIdenticalPhysicsWithTheEngine) {
