@@ -15,15 +15,20 @@ TrigInterpolant::TrigInterpolant(const std::vector<Eigen::VectorXd>& samples) {
   a0_.setZero(n);
   a_.setZero(n, H);
   b_.setZero(n, H);
+  // cos and sin of 2 pi m / P, m = (k j mod P): integer angle reduction, one table.
+  std::vector<double> ct(P), st(P);
+  for (int m = 0; m < P; ++m) {
+    ct[m] = std::cos(2.0 * std::numbers::pi * m / P);
+    st[m] = std::sin(2.0 * std::numbers::pi * m / P);
+  }
   for (int j = 0; j < P; ++j) {
     if (samples[j].size() != n)
       throw std::invalid_argument("TrigInterpolant: samples of different sizes");
     a0_ += samples[j] / P;
     for (int k = 1; k <= H; ++k) {
-      // Angles reduced with integer arithmetic: (k j mod P) 2 pi / P.
-      const double arg = 2.0 * std::numbers::pi * ((static_cast<long>(k) * j) % P) / P;
-      a_.col(k - 1) += (2.0 / P) * std::cos(arg) * samples[j];
-      b_.col(k - 1) += (2.0 / P) * std::sin(arg) * samples[j];
+      const int m = static_cast<int>((static_cast<long>(k) * j) % P);
+      a_.col(k - 1) += (2.0 / P) * ct[m] * samples[j];
+      b_.col(k - 1) += (2.0 / P) * st[m] * samples[j];
     }
   }
 }

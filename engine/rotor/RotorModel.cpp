@@ -61,8 +61,11 @@ double RotorModel::coefficient_factor() const {
 }
 
 structure::PitchInput RotorModel::pitch_input(double psi_m) const {
+  return pitch_input(psi_m, std::cos(psi_m), std::sin(psi_m));
+}
+
+structure::PitchInput RotorModel::pitch_input(double psi_m, double c, double s) const {
   structure::PitchInput p;
-  const double c = std::cos(psi_m), s = std::sin(psi_m);
   p.theta = inputs_.theta0 + inputs_.theta1c * c + inputs_.theta1s * s;
   p.theta_dot = -inputs_.theta1c * s + inputs_.theta1s * c;
   p.theta_ddot = -inputs_.theta1c * c - inputs_.theta1s * s;
@@ -80,12 +83,12 @@ void RotorModel::blade_equations(double psi_m, const DofVec& q, const DofVec& qd
                                  DofVec& f, std::vector<aero::SectionLoads>* loads,
                                  std::vector<structure::PointKinematics>* kin,
                                  Observed* obs) const {
-  const auto pose = blade_.pose(blade_.angles(q, qd, pitch_input(psi_m)));
+  const double cpsi = std::cos(psi_m), spsi = std::sin(psi_m);
+  const auto pose = blade_.pose(blade_.angles(q, qd, pitch_input(psi_m, cpsi, spsi)));
   blade_.structural(pose, q, qd, M, f);
   if (!config_.aerodynamics) return;
   structure::PointKinematics pk;
   const double mu = config_.advance_ratio;
-  const double cpsi = std::cos(psi_m), spsi = std::sin(psi_m);
   for (std::size_t k = 0; k < stations_.size(); ++k) {
     const Station& st = stations_[k];
     blade_.point(st.r, 0.0, pose, pk);

@@ -46,6 +46,8 @@ class RotorModel final : public OdeSystem {
 
   /// Blade pitch (controls + excitation) at blade azimuth psi_m.
   structure::PitchInput pitch_input(double psi_m) const;
+  /// The same with cos psi_m and sin psi_m already known.
+  structure::PitchInput pitch_input(double psi_m, double cos_psi, double sin_psi) const;
   /// Loads blade `m` (simulated) puts on the hub at azimuth psi, state x.
   BladeLoads blade_loads(double psi, const Eigen::VectorXd& x, int m) const;
   /// Offset of blade m's coordinates in the state vector.

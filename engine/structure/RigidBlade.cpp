@@ -17,12 +17,6 @@ Mat3 rot_y(double t) {
   m << c, 0, s, 0, 1, 0, -s, 0, c;
   return m;
 }
-Mat3 rot_z(double t) {
-  const double c = std::cos(t), s = std::sin(t);
-  Mat3 m;
-  m << c, -s, 0, s, c, 0, 0, 0, 1;
-  return m;
-}
 /// z x (z x v): the centripetal operator of a unit spin about z.
 Vec3 centripetal(const Vec3& v) { return Vec3(-v.x(), -v.y(), 0.0); }
 
@@ -154,12 +148,12 @@ BladePose RigidBlade::pose(const BladeAngles& ang) const {
   BladePose p;
   p.angles = ang;
   p.B = rot_y(-ang.a(0));
-  p.Z = rot_z(-ang.a(1));
+  p.cos_lag = std::cos(ang.a(1));
+  p.sin_lag = std::sin(ang.a(1));
+  p.Z << p.cos_lag, p.sin_lag, 0, -p.sin_lag, p.cos_lag, 0, 0, 0, 1;  // Rz(-zeta)
   p.BZ = p.B * p.Z;
   p.cos_pitch = std::cos(ang.a(2));
   p.sin_pitch = std::sin(ang.a(2));
-  p.cos_lag = std::cos(ang.a(1));
-  p.sin_lag = std::sin(ang.a(1));
   return p;
 }
 
