@@ -47,13 +47,10 @@ class InterpolatedVariational final : public OdeSystem {
   Eigen::VectorXd avec_;
 };
 
-}  // namespace
-
-SampledMonodromy sampled_monodromy(const std::vector<Eigen::MatrixXd>& jacobians,
-                                   const IntegratorOptions& integ) {
-  const auto start = std::chrono::steady_clock::now();
+/// The interpolant of vec(A_j) (column-major), checking the sizes; n receives the order.
+TrigInterpolant interpolate_jacobians(const std::vector<Eigen::MatrixXd>& jacobians, int& n) {
   if (jacobians.empty()) throw std::invalid_argument("sampled_monodromy: no samples");
-  const int n = static_cast<int>(jacobians.front().rows());
+  n = static_cast<int>(jacobians.front().rows());
   std::vector<Eigen::VectorXd> vecs;
   vecs.reserve(jacobians.size());
   for (const auto& A : jacobians) {
@@ -61,43 +58,11 @@ SampledMonodromy sampled_monodromy(const std::vector<Eigen::MatrixXd>& jacobians
       throw std::invalid_argument("sampled_monodromy: Jacobians of different sizes");
     vecs.push_back(Eigen::Map<const Eigen::VectorXd>(A.data(), n * n));
   }
-  TrigInterpolant interp(vecs);
-  SampledMonodromy out;
-  out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
-  InterpolatedVariational sys(std::move(interp), n);
-  // Nonstiff and linear: Adams with functional iteration needs no n^2 x n^2 linear solves.
-  IntegratorOptions o = integ;
-  if (o.method == "adams") o.nonlinear_solver = "fixed_point";
-  CvodeIntegrator cv(sys, o);
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
-  const Eigen::VectorXd z0 = Eigen::Map<const Eigen::VectorXd>(I.data(), n * n);
-  const Eigen::VectorXd z = cv.integrate(0.0, z0, 2.0 * std::numbers::pi);
-  out.matrix = Eigen::Map<const Eigen::MatrixXd>(z.data(), n, n);
-  out.summary.termination = "ok";
-  out.summary.rhs_evaluations = 0;  // no model evaluations
-  out.summary.message =
-      "monodromy of the interpolated Jacobian: " + std::to_string(sys.rhs_count()) + " evaluations";
-  out.summary.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
+  return TrigInterpolant(vecs);
 }
 
-SampledMonodromy sampled_monodromy_magnus(const std::vector<Eigen::MatrixXd>& jacobians,
-                                          int intervals) {
-  const auto start = std::chrono::steady_clock::now();
-  if (jacobians.empty()) throw std::invalid_argument("sampled_monodromy: no samples");
-  if (intervals < 1) throw std::invalid_argument("sampled_monodromy: intervals must be >= 1");
-  const int n = static_cast<int>(jacobians.front().rows());
-  std::vector<Eigen::VectorXd> vecs;
-  vecs.reserve(jacobians.size());
-  for (const auto& A : jacobians) {
-    if (A.rows() != n || A.cols() != n)
-      throw std::invalid_argument("sampled_monodromy: Jacobians of different sizes");
-    vecs.push_back(Eigen::Map<const Eigen::VectorXd>(A.data(), n * n));
-  }
-  const TrigInterpolant interp(vecs);
-  SampledMonodromy out;
-  out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
+/// Phi(2 pi) by `intervals` sixth-order Magnus steps on the interpolated A (n x n).
+Eigen::MatrixXd magnus_product(const TrigInterpolant& interp, int n, int intervals) {
   const double h = 2.0 * std::numbers::pi / intervals;
   const double c = std::sqrt(15.0) / 10.0;  // Gauss nodes 1/2 - c, 1/2, 1/2 + c
   Eigen::VectorXd v1, v2, v3;
@@ -121,7 +86,45 @@ SampledMonodromy sampled_monodromy_magnus(const std::vector<Eigen::MatrixXd>& ja
         a1 + a3 / 12.0 + (1.0 / 240.0) * bracket(-20.0 * a1 - a3 + C1, a2 + C2);
     Phi = Omega.exp() * Phi;
   }
-  out.matrix = Phi;
+  return Phi;
+}
+
+}  // namespace
+
+SampledMonodromy sampled_monodromy(const std::vector<Eigen::MatrixXd>& jacobians,
+                                   const IntegratorOptions& integ) {
+  const auto start = std::chrono::steady_clock::now();
+  int n = 0;
+  TrigInterpolant interp = interpolate_jacobians(jacobians, n);
+  SampledMonodromy out;
+  out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
+  InterpolatedVariational sys(std::move(interp), n);
+  // Nonstiff and linear: Adams with functional iteration needs no n^2 x n^2 linear solves.
+  IntegratorOptions o = integ;
+  if (o.method == "adams") o.nonlinear_solver = "fixed_point";
+  CvodeIntegrator cv(sys, o);
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  const Eigen::VectorXd z0 = Eigen::Map<const Eigen::VectorXd>(I.data(), n * n);
+  const Eigen::VectorXd z = cv.integrate(0.0, z0, 2.0 * std::numbers::pi);
+  out.matrix = Eigen::Map<const Eigen::MatrixXd>(z.data(), n, n);
+  out.summary.termination = "ok";
+  out.summary.rhs_evaluations = 0;  // no model evaluations
+  out.summary.message =
+      "monodromy of the interpolated Jacobian: " + std::to_string(sys.rhs_count()) + " evaluations";
+  out.summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+SampledMonodromy sampled_monodromy_magnus(const std::vector<Eigen::MatrixXd>& jacobians,
+                                          int intervals) {
+  const auto start = std::chrono::steady_clock::now();
+  if (intervals < 1) throw std::invalid_argument("sampled_monodromy: intervals must be >= 1");
+  int n = 0;
+  const TrigInterpolant interp = interpolate_jacobians(jacobians, n);
+  SampledMonodromy out;
+  out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
+  out.matrix = magnus_product(interp, n, intervals);
   out.summary.termination = "ok";
   out.summary.message = "monodromy of the interpolated Jacobian: sixth-order Magnus, " +
                         std::to_string(intervals) + " steps";
@@ -133,18 +136,26 @@ SampledMonodromy sampled_monodromy_magnus(const std::vector<Eigen::MatrixXd>& ja
 SampledMonodromy sampled_monodromy_magnus_adaptive(const std::vector<Eigen::MatrixXd>& jacobians,
                                                    double rtol) {
   const auto start = std::chrono::steady_clock::now();
+  int n = 0;
+  const TrigInterpolant interp = interpolate_jacobians(jacobians, n);
   int steps = std::max(32, static_cast<int>(jacobians.size()));
-  SampledMonodromy coarse = sampled_monodromy_magnus(jacobians, steps);
+  Eigen::MatrixXd coarse = magnus_product(interp, n, steps);
   for (;;) {
     steps *= 2;
-    SampledMonodromy fine = sampled_monodromy_magnus(jacobians, steps);
-    const double scale = fine.matrix.cwiseAbs().maxCoeff();
-    const double estimate = (fine.matrix - coarse.matrix).cwiseAbs().maxCoeff() / 63.0;
+    Eigen::MatrixXd fine = magnus_product(interp, n, steps);
+    const double scale = fine.cwiseAbs().maxCoeff();
+    const double estimate = (fine - coarse).cwiseAbs().maxCoeff() / 63.0;
     if (estimate <= rtol * scale || steps >= 8192) {
-      fine.summary.message += ", error estimate " + std::to_string(estimate / scale) + " relative";
-      fine.summary.wall_s =
+      SampledMonodromy out;
+      out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
+      out.matrix = std::move(fine);
+      out.summary.termination = "ok";
+      out.summary.message = "monodromy of the interpolated Jacobian: sixth-order Magnus, " +
+                            std::to_string(steps) + " steps, error estimate " +
+                            std::to_string(estimate / scale) + " relative";
+      out.summary.wall_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      return fine;
+      return out;
     }
     coarse = std::move(fine);
   }
