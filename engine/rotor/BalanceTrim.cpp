@@ -204,6 +204,7 @@ struct NewtonResult {
   int iterations = 0;
   int jacobians = 0;
   double residual = 0.0;
+  TrimMeans means;  ///< of the converged solution (its last sweep)
   std::string message;
 };
 
@@ -264,6 +265,7 @@ NewtonResult newton(Balance& b, Eigen::VectorXd& z, double tol, int max_iteratio
           if (norm <= tol && step <= tol) {
             r.converged = true;
             r.residual = norm;
+            r.means = b.means(s);
             ++r.iterations;
             r.message = "converged";
             return r;
@@ -411,21 +413,11 @@ bool trim_rotor_balance(RotorModel& model, const TrimProblem& problem, const Rot
     S.end_state = X.front();
     sol.performance = performance(model, S);
     // The collocation means replace the sampled ones (they are what the residuals met).
-    const FourierGrid grid = fourier_grid(H);
-    Balance b(model, problem, u, in, grid, q);
-    Eigen::VectorXd z(b.size());
-    for (int j = 0; j < grid.points; ++j) z.segment(j * n, n) = X[j];
-    z.tail(u.size()) = p;
-    Sweep s;
-    if (b.sweep(z, s)) {
-      const TrimMeans m = b.means(s);
-      sol.performance.CT = m.CT;
-      sol.performance.CQ = m.CQ;
-      sol.performance.beta0 = m.beta0;
-      sol.performance.beta1c = m.beta1c;
-      sol.performance.beta1s = m.beta1s;
-    }
-    model.set_inputs(in);
+    sol.performance.CT = nr.means.CT;
+    sol.performance.CQ = nr.means.CQ;
+    sol.performance.beta0 = nr.means.beta0;
+    sol.performance.beta1c = nr.means.beta1c;
+    sol.performance.beta1s = nr.means.beta1s;
   }
   sol.summary.rhs_evaluations = model.rhs_count() - rhs_start;
   sol.summary.wall_s =
