@@ -69,7 +69,6 @@ class Balance {
   }
   int size() const { return P_ * n_ + m_; }
   int parameters() const { return m_; }
-  int fine_points() const { return M_; }
 
   RotorInputs inputs(const Eigen::VectorXd& z) const {
     RotorInputs in = base_;
@@ -105,27 +104,20 @@ class Balance {
   bool sweep(const Eigen::VectorXd& z, Sweep& s) {
     return sweep(fine_psi_, fine(z), z.tail(m_), s);
   }
-  /// Means of the observed quantities of a sweep; `weights` scales point j's contribution
-  /// change `alt - obs[j]` (for Jacobian columns) when given.
+  /// Means of the observed quantities of a sweep, with point j's replaced by `alt` when given
+  /// (for the Jacobian's columns).
   TrimMeans means(const Sweep& s, int j = -1, const RotorModel::Observed* alt = nullptr) const {
     const int K = static_cast<int>(s.obs.size());
-    double Fz = 0, Mz = 0, b = 0, bc = 0, bs = 0;
+    RotorModel::Observed a;
     for (int k = 0; k < K; ++k) {
       const RotorModel::Observed& o = (k == j && alt) ? *alt : s.obs[k];
-      Fz += o.Fz;
-      Mz += o.Mz;
-      b += o.beta;
-      bc += o.beta_cos;
-      bs += o.beta_sin;
+      a.Fz += o.Fz / K;
+      a.Mz += o.Mz / K;
+      a.beta += o.beta / K;
+      a.beta_cos += o.beta_cos / K;
+      a.beta_sin += o.beta_sin / K;
     }
-    const double cf = model_.coefficient_factor();
-    TrimMeans m;
-    m.CT = cf * Fz / K;
-    m.CQ = -cf * Mz / K;
-    m.beta0 = b / K;
-    m.beta1c = 2.0 * bc / K;
-    m.beta1s = 2.0 * bs / K;
-    return m;
+    return trim_means(model_, a);
   }
   /// Residual F(z) from the fine sweep at z.
   void residual(const Eigen::VectorXd& z, const Sweep& s, Eigen::VectorXd& F) const {

@@ -58,14 +58,9 @@ class ObservedRotor final : public OdeSystem {
 /// Trim quantities from the quadrature states at psi = 2 pi.
 TrimMeans means(const RotorModel& model, const Eigen::VectorXd& end) {
   const int n = model.size();
-  const double f = model.coefficient_factor();
-  TrimMeans m;
-  m.CT = f * end(n) / units::kTwoPi;
-  m.CQ = -f * end(n + 1) / units::kTwoPi;
-  m.beta0 = end(n + 2) / units::kTwoPi;
-  m.beta1c = end(n + 3) / units::kPi;
-  m.beta1s = end(n + 4) / units::kPi;
-  return m;
+  const double T = units::kTwoPi;
+  return trim_means(model,
+                    {end(n) / T, end(n + 1) / T, end(n + 2) / T, end(n + 3) / T, end(n + 4) / T});
 }
 
 /// Newton shooting (see RotorTrim.hpp).

@@ -6,6 +6,17 @@
 
 namespace rotorsweep::rotor {
 
+TrimMeans trim_means(const RotorModel& model, const RotorModel::Observed& a) {
+  const double f = model.coefficient_factor();
+  TrimMeans m;
+  m.CT = f * a.Fz;
+  m.CQ = -f * a.Mz;
+  m.beta0 = a.beta;
+  m.beta1c = 2.0 * a.beta_cos;
+  m.beta1s = 2.0 * a.beta_sin;
+  return m;
+}
+
 TrimUnknowns trim_unknowns(const RotorModel& model, const TrimProblem& problem) {
   const auto& cfg = model.config();
   TrimUnknowns u;

@@ -21,6 +21,12 @@ struct TrimMeans {
   double beta1s = 0.0;  ///< rad
 };
 
+/// Trim means from the azimuthal averages of the observed quantities of the reference blade
+/// (RotorModel::Observed: Fz, Mz, beta, beta cos psi, beta sin psi): CT = f <Fz>,
+/// CQ = -f <Mz> with f = coefficient_factor(), beta0 = <beta>, beta1c = 2 <beta cos psi>,
+/// beta1s = 2 <beta sin psi>. `averages` is laid out like Observed.
+TrimMeans trim_means(const RotorModel& model, const RotorModel::Observed& averages);
+
 /// The trim parameters p beyond the states: which controls are trimmed and whether the
 /// momentum inflow is an unknown. p = [controls (theta0, theta1c, theta1s subset); lambda_i].
 struct TrimUnknowns {
