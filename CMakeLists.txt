@@ -18,6 +18,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# ccache, when installed, makes rebuilds of several checkouts cheap (results are unchanged).
+find_program(RS_CCACHE ccache)
+if(RS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${RS_CCACHE})
+endif()
+
 add_compile_options(-Wall -Wextra)
 if(ROTORSWEEP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

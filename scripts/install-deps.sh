@@ -15,6 +15,7 @@ PACKAGES=(
   libbenchmark-dev
   gnuplot-nox
   clang-format
+  ccache
 )
 
 missing=()
