@@ -30,6 +30,31 @@ QuasiSteady::QuasiSteady(const AirfoilParams& airfoil, const AeroOptions& option
 
 SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen::Vector3d& air,
                                 bool lifting) const {
+  return evaluate(k, air, lifting, nullptr);
+}
+
+SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen::Vector3d& air,
+                                bool lifting, double alpha_c) const {
+  return evaluate(k, air, lifting, &alpha_c);
+}
+
+double QuasiSteady::angle_of_attack(const structure::PointKinematics& k,
+                                    const Eigen::Vector3d& air) const {
+  const double d34 = (0.5 - airfoil_.ac_offset) * chord_;
+  const Eigen::Vector3d w = air - k.v - Eigen::Vector3d::UnitZ().cross(k.p);
+  if (!options_.small_angle) {
+    const Eigen::Vector3d ws = k.section.transpose() * w;
+    const double ut = -ws.y(), up34 = -ws.z() - k.pitch_rate * d34;
+    const double sg = ut >= 0.0 ? 1.0 : -1.0;
+    return std::atan2(-up34 * sg, std::abs(ut));
+  }
+  const double ut = -k.frame.col(1).dot(w);
+  const double up34 = -k.frame.col(2).dot(w) - k.pitch_rate * d34;
+  return ut == 0.0 ? 0.0 : k.pitch - up34 / ut;
+}
+
+SectionLoads QuasiSteady::evaluate(const structure::PointKinematics& k, const Eigen::Vector3d& air,
+                                   bool lifting, const double* alpha_c) const {
   SectionLoads out;
   const double a = airfoil_.lift_slope;
   const double c = chord_, b = 0.5 * chord_;
@@ -49,7 +74,7 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
     const double sg = ut >= 0.0 ? 1.0 : -1.0;
     const double f = options_.reverse_flow ? 1.0 : sg;
     const double speed = std::sqrt(ut * ut + up * up);  // |U| ~ 1: no overflow to guard
-    const double alpha = std::atan2(-up34 * sg, std::abs(ut));
+    const double alpha = alpha_c ? *alpha_c : std::atan2(-up34 * sg, std::abs(ut));
     const double cl = lifting ? a * lift_angle(alpha) : 0.0;
     const double cd = airfoil_.cd0;
     fy = qfac_ * speed * (-cl * up - cd * ut) * f;
@@ -64,8 +89,10 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
     const double sg = ut >= 0.0 ? 1.0 : -1.0;
     const double f = options_.reverse_flow ? sg : 1.0;
     const double th = k.pitch;
-    const double lift = lifting ? qfac_ * a * (ut * ut * th - ut * up34) * f : 0.0;
-    const double lift_inplane = lifting ? qfac_ * a * (ut * up * th - up * up34) * f : 0.0;
+    // U_T^2 theta - U_T U_P34 = U_T^2 alpha with the small-angle alpha = theta - U_P34 / U_T.
+    const double ua = alpha_c ? ut * *alpha_c : ut * th - up34;
+    const double lift = lifting ? qfac_ * a * ut * ua * f : 0.0;
+    const double lift_inplane = lifting ? qfac_ * a * up * ua * f : 0.0;
     fz = lift;
     fy = -lift_inplane - qfac_ * airfoil_.cd0 * ut * ut * f;
     out.circulatory_normal = lift;

@@ -43,7 +43,20 @@ class QuasiSteady {
   SectionLoads loads(const structure::PointKinematics& k, const Eigen::Vector3d& air,
                      bool lifting) const;
 
+  /// The same loads with the circulatory angle of attack replaced by `alpha_c` (rad): the
+  /// angle an unsteady model's states give in place of the quasi-steady one (exact:
+  /// c_l = a g(alpha_c); small_angle: U_T^2 theta - U_T U_P34 becomes U_T^2 alpha_c).
+  SectionLoads loads(const structure::PointKinematics& k, const Eigen::Vector3d& air, bool lifting,
+                     double alpha_c) const;
+
+  /// The quasi-steady angle of attack at the three-quarter chord (rad) that loads() uses:
+  /// exact atan2(-U_P34 sign(U_T), |U_T|); small_angle theta - U_P34 / U_T (0 where U_T = 0).
+  double angle_of_attack(const structure::PointKinematics& k, const Eigen::Vector3d& air) const;
+
  private:
+  SectionLoads evaluate(const structure::PointKinematics& k, const Eigen::Vector3d& air,
+                        bool lifting, const double* alpha_c) const;
+
   AirfoilParams airfoil_;
   AeroOptions options_;
   double qfac_;   ///< gamma / (2 a): force per unit c_l U^2

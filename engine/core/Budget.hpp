@@ -10,8 +10,8 @@
 namespace rotorsweep {
 
 struct Budget {
-  long max_rhs = 0;          ///< right-hand-side evaluations; 0 = unlimited
-  double max_wall_s = 0.0;   ///< wall-clock seconds from `start`; 0 = unlimited
+  long max_rhs = 0;         ///< right-hand-side evaluations; 0 = unlimited
+  double max_wall_s = 0.0;  ///< wall-clock seconds from `start`; 0 = unlimited
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   /// Set by another thread (a timeout or an interrupt) to stop the analysis; may be null.
   const std::atomic<bool>* cancel = nullptr;

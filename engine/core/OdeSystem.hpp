@@ -12,11 +12,16 @@ namespace rotorsweep {
 /// What a state is, so that analyses can label modes by participation.
 struct StateInfo {
   std::string name;      ///< e.g. "blade0.flap", "blade0.flap_rate", "inflow.nu0"
-  std::string dof;       ///< displacement family for labelling: "flap", "lag", "torsion",
-                         ///< "inflow", "aero"; empty for none
+  std::string dof;       ///< family for labelling: "flap", "lag", "torsion", "axial", a mode
+                         ///< label, "inflow", "aero"; empty for none
   bool is_rate = false;  ///< true for the velocity half of a second-order pair
   int blade = -1;        ///< owning blade, -1 for rotor-level states (inflow)
   double scale = 1.0;    ///< typical magnitude: finite-difference steps are eps * scale
+  std::string unit;      ///< unit of the state ("rad", "rad/rev", "1" ...); empty if unknown
+  int station = -1;      ///< aerodynamic station of a section state, -1 otherwise
+  /// Owning component: "blade", "aero" (section states) or "inflow"; empty for systems that
+  /// are not rotors.
+  std::string component;
 };
 
 /// A dynamic system in azimuth time psi = Omega t (rad). Implementations own immutable

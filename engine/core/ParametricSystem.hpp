@@ -51,8 +51,8 @@ class ParametricSystem {
   /// eps * scale_j, or analytic. Returns false when the system does not provide one (the
   /// solver then differences column by column); a system that provides one must agree with
   /// the column-by-column central differences to roundoff (tested per implementation).
-  virtual bool jacobian(double /*psi*/, const Eigen::VectorXd& /*x*/,
-                        const Eigen::VectorXd& /*p*/, double /*eps*/, Eigen::MatrixXd& /*A*/) {
+  virtual bool jacobian(double /*psi*/, const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*p*/,
+                        double /*eps*/, Eigen::MatrixXd& /*A*/) {
     return false;
   }
 

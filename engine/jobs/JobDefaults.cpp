@@ -34,7 +34,7 @@ nlohmann::json make_defaults() {
                  "periodic_method": "harmonic_balance", "balance_harmonics": 0,
                  "balance_oversampling": 3,
                  "truncation_tolerance": 1e-7,
-                 "aliasing_tolerance": 1e-6}
+                 "aliasing_tolerance": 1e-6, "simulated_blades": "auto"}
   })json");
 }
 

@@ -271,6 +271,8 @@ JobSpec parse_job_spec(const json& raw) {
     throw SpecError("/numerics/balance_oversampling", "must be odd (1, 3, 5, 7 or 9)");
   n.aliasing_tolerance = r.number("/numerics/aliasing_tolerance", 0, 1e-2, true);
   n.truncation_tolerance = r.number("/numerics/truncation_tolerance", 0, 1e-3, true);
+  const auto sb = r.choice("/numerics/simulated_blades", {"auto", "one", "all"});
+  n.simulated_blades = sb == "auto" ? 0 : sb == "one" ? 1 : -1;
   if (n.stability == StabilityMethod::kEigen && c.advance_ratio > 0) {
     throw SpecError("/numerics/stability_method",
                     "eigen needs constant coefficients (advance_ratio 0); use floquet or auto");
@@ -292,6 +294,8 @@ rotor::RotorConfig rotor_config(const JobSpec& s) {
   c.advance_ratio = s.condition.advance_ratio;
   c.shaft_angle = s.condition.shaft_angle;
   for (const auto& e : s.excitation) c.excitation.push_back({e.harmonic, e.amplitude, e.phase});
+  // Every inflow model a job can name today is algebraic: auto means one blade.
+  c.simulated_blades = s.numerics.simulated_blades < 0 ? c.blades : 1;
   return c;
 }
 

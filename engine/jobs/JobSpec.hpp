@@ -71,6 +71,8 @@ struct NumericsSpec {
   int balance_oversampling = 3;        ///< odd
   double truncation_tolerance = 1e-7;  ///< rad
   double aliasing_tolerance = 1e-6;    ///< rad
+  /// Simulated blades: 0 auto (one unless the inflow has shared states), 1 one, -1 all.
+  int simulated_blades = 0;
 };
 
 struct JobSpec {

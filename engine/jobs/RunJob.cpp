@@ -17,6 +17,7 @@
 #include "engine/jobs/JobSpec.hpp"
 #include "engine/jobs/SchemaValidator.hpp"
 #include "engine/rotor/BalanceTrim.hpp"
+#include "engine/rotor/RotorOde.hpp"
 #include "engine/rotor/RotorTrim.hpp"
 #include "rotorsweep/BuildInfo.hpp"
 
@@ -152,7 +153,7 @@ int job_threads(const JobSpec& s, const RunOptions& opt) {
 }
 
 /// Equilibrium of a constant-coefficient model (f(x) = 0) by Newton.
-Eigen::VectorXd equilibrium(rotor::RotorModel& model, const NumericsSpec& n, Summary& sum) {
+Eigen::VectorXd equilibrium(OdeSystem& model, const NumericsSpec& n, Summary& sum) {
   const int size = model.size();
   auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& F) {
     return model.rhs(0.0, x, F) == 0 && F.allFinite() ? 0 : 1;
@@ -174,7 +175,7 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
     cfg.aerodynamics = false;
     cfg.advance_ratio = 0.0;
     cfg.excitation.clear();
-    rotor::RotorModel model(cfg);
+    rotor::RotorOde model(std::make_shared<const rotor::RotorModel>(cfg), {});
     Summary eq;
     const Eigen::VectorXd x = equilibrium(model, s.numerics, eq);
     const FloquetResult r = constant_coefficient_modes(model, x, 0.0, s.numerics.fd_eps);
@@ -195,7 +196,8 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
     return out;
   }
 
-  rotor::RotorModel model(cfg);
+  const auto shared_model = std::make_shared<const rotor::RotorModel>(cfg);
+  const rotor::RotorModel& model = *shared_model;
   rotor::TrimProblem problem;
   problem.wind_tunnel = s.trim.type == TrimType::kWindTunnel;
   problem.CT_target = s.condition.CT;
@@ -229,7 +231,8 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
   if (s.analysis == Analysis::kResponse) out["response"] = response_json(s, trim, model);
 
   if (s.analysis == Analysis::kDamping) {
-    const bool constant = model.period() == 0.0;
+    const bool constant = model.period(trim.inputs) == 0.0;
+    rotor::RotorOde ode(shared_model, trim.inputs);
     const bool eigen = s.numerics.stability == StabilityMethod::kEigen ||
                        (s.numerics.stability == StabilityMethod::kAuto && constant);
     if (eigen && !constant) {
@@ -238,22 +241,23 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
     }
     FloquetResult r;
     if (eigen) {
-      r = constant_coefficient_modes(model, trim.x0, 0.0, s.numerics.fd_eps);
+      r = constant_coefficient_modes(ode, trim.x0, 0.0, s.numerics.fd_eps);
     } else if (trim.method == "harmonic_balance") {
       // Floquet about the collocation orbit: Jacobians at its points, monodromy of their
       // trigonometric interpolant (no further integration of the model).
-      const long rhs0 = model.rhs_count();
-      const auto A = rotor::orbit_jacobians(model, trim.balance_states, s.numerics.fd_eps);
+      long evaluations = 0;
+      const auto A = rotor::orbit_jacobians(model, trim.inputs, trim.balance_states,
+                                            s.numerics.fd_eps, evaluations);
       const SampledMonodromy mono = sampled_monodromy_magnus_adaptive(A, s.numerics.rtol);
       r = floquet_from_monodromy(mono.matrix, mono.mean, model.states(), units::kTwoPi);
-      r.summary.rhs_evaluations = model.rhs_count() - rhs0;
+      r.summary.rhs_evaluations = evaluations;
       r.summary.message += "; " + mono.summary.message;
     } else {
       FloquetOptions fo;
       fo.integ = integrator_options(s.numerics);
       fo.fd_eps = s.numerics.fd_eps;
       fo.threads = job_threads(s, opt);
-      r = floquet(model, trim.x0, fo);
+      r = floquet(ode, trim.x0, fo);
     }
     summary.absorb(r.summary);
     out["damping"] = {{"method", eigen ? "eigen" : "floquet"},

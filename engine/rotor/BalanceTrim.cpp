@@ -8,7 +8,6 @@
 
 #include "engine/analysis/FourierGrid.hpp"
 #include "engine/analysis/TrigInterpolant.hpp"
-#include "engine/core/FiniteDifference.hpp"
 #include "engine/core/SpecError.hpp"
 #include "engine/core/Units.hpp"
 #include "engine/rotor/TrimUnknowns.hpp"
@@ -43,9 +42,15 @@ struct Sweep {
 ///   R = X D^T - f(X~) Pi^T,  means over the fine grid.
 class Balance {
  public:
-  Balance(RotorModel& model, const TrimProblem& problem, const TrimUnknowns& unknowns,
-          const RotorInputs& base, const FourierGrid& grid, int oversampling)
-      : model_(model), problem_(problem), u_(unknowns), base_(base), grid_(grid) {
+  Balance(const RotorModel& model, const TrimProblem& problem, const TrimUnknowns& unknowns,
+          const RotorInputs& base, const FourierGrid& grid, int oversampling, long& rhs_count)
+      : model_(model),
+        problem_(problem),
+        u_(unknowns),
+        base_(base),
+        grid_(grid),
+        ws_(model.workspace()),
+        rhs_count_(rhs_count) {
     n_ = model.size();
     P_ = grid.points;
     m_ = u_.size();
@@ -87,7 +92,6 @@ class Balance {
              Sweep& s) {
     RotorInputs in = base_;
     apply_parameters(u_, p, in);
-    model_.set_inputs(in);
     const int K = static_cast<int>(psi.size());
     s.f.resize(n_, K);
     s.obs.resize(K);
@@ -95,7 +99,9 @@ class Balance {
     xdot_.resize(n_);
     for (int j = 0; j < K; ++j) {
       x_ = Xs.col(j);
-      if (model_.rhs_observed(psi[j], x_, xdot_, s.obs[j]) != 0 || !xdot_.allFinite()) return false;
+      ++rhs_count_;
+      if (model_.rhs(psi[j], x_, in, xdot_, ws_, &s.obs[j]) != 0 || !xdot_.allFinite())
+        return false;
       s.f.col(j) = xdot_;
     }
     return true;
@@ -169,7 +175,6 @@ class Balance {
       trim_residuals(model_, problem_, u_, inputs(zp), means(s), G1);
       J.block(P_ * n_, P_ * n_ + i, m_, 1) = (G1 - G0) / h;
     }
-    model_.set_inputs(in);
     return true;
   }
   std::vector<Eigen::VectorXd> fine_orbit(const Eigen::VectorXd& z) const {
@@ -180,7 +185,7 @@ class Balance {
   }
 
  private:
-  RotorModel& model_;
+  const RotorModel& model_;
   const TrimProblem& problem_;
   const TrimUnknowns& u_;
   RotorInputs base_;
@@ -189,6 +194,8 @@ class Balance {
   std::vector<double> fine_psi_;
   Eigen::MatrixXd E_, Pi_;
   Eigen::VectorXd x_, xdot_;
+  RotorWorkspace ws_;
+  long& rhs_count_;
 };
 
 struct NewtonResult {
@@ -321,18 +328,20 @@ double truncation_estimate(const std::vector<Eigen::VectorXd>& X,
 
 }  // namespace
 
-bool trim_rotor_balance(RotorModel& model, const TrimProblem& problem, const RotorInputs& guess,
-                        const TrimOptions& opt, TrimSolution& sol) {
+bool trim_rotor_balance(const RotorModel& model, const TrimProblem& problem,
+                        const RotorInputs& guess, const TrimOptions& opt, TrimSolution& sol) {
   const auto t_start = std::chrono::steady_clock::now();
-  const long rhs_start = model.rhs_count();
+  long rhs_count = 0;
   const TrimUnknowns u = trim_unknowns(model, problem);
-  RotorInputs in = initial_inputs(model, problem, u, guess);
-  model.set_inputs(in);
+  double induced = 0.0;
+  RotorInputs in = initial_inputs(model, problem, u, guess, &induced);
   const int n = model.size();
   const bool adaptive = opt.balance_harmonics <= 0;
   int H = adaptive ? kFirstHarmonics : opt.balance_harmonics;
 
-  std::vector<Eigen::VectorXd> X;  // current orbit (empty: start from rest)
+  // Current orbit: the model's starting state at every point, then the previous grid's.
+  std::vector<Eigen::VectorXd> X;
+  const Eigen::VectorXd x_start = model.initial_state(in, induced);
   Eigen::VectorXd p = pack_parameters(u, in);
   NewtonResult nr;
   NewtonMatrix nm;
@@ -348,16 +357,18 @@ bool trim_rotor_balance(RotorModel& model, const TrimProblem& problem, const Rot
     if (!X.empty()) {
       const auto Xr = resample(X, grid.points);
       for (int j = 0; j < grid.points; ++j) z.segment(j * n, n) = Xr[j];
+    } else {
+      for (int j = 0; j < grid.points; ++j) z.segment(j * n, n) = x_start;
     }
     z.tail(u.size()) = p;
     for (;;) {  // oversampling until the aliasing estimate meets the tolerance
-      Balance b(model, problem, u, in, grid, q);
+      Balance b(model, problem, u, in, grid, q, rhs_count);
       nr = newton(b, z, opt.tolerance, max_iterations, nm);
       total_iterations += nr.iterations;
       log << "H=" << H << " q=" << q << ": " << nr.message << " in " << nr.iterations
           << " iterations (" << nr.jacobians << " Jacobians), residual " << nr.residual;
       if (!nr.converged) break;
-      Balance finer(model, problem, u, in, grid, 2 * q + 1);
+      Balance finer(model, problem, u, in, grid, 2 * q + 1, rhs_count);
       alias = aliasing_estimate(finer, z, nm, model.states());
       log << ", aliasing " << alias << " rad";
       sol.balance_states = b.fine_orbit(z);
@@ -384,7 +395,6 @@ bool trim_rotor_balance(RotorModel& model, const TrimProblem& problem, const Rot
   sol.summary.termination = nr.converged ? "ok" : "failed";
   sol.summary.message = "harmonic balance: " + log.str();
   if (nr.converged) {
-    model.set_inputs(in);
     sol.inputs = in;
     sol.balance_harmonics = H;
     sol.balance_oversampling = q;
@@ -400,8 +410,8 @@ bool trim_rotor_balance(RotorModel& model, const TrimProblem& problem, const Rot
     for (int k = 0; k < K; ++k) {
       S.psi[k] = units::kTwoPi * k / K;
       orbit.evaluate(S.psi[k], S.x[k]);
-      S.loads.push_back(model.blade_loads(S.psi[k], S.x[k], 0));
     }
+    sample_loads(model, in, S);
     S.end_state = X.front();
     sol.performance = performance(model, S);
     // The collocation means replace the sampled ones (they are what the residuals met).
@@ -411,23 +421,21 @@ bool trim_rotor_balance(RotorModel& model, const TrimProblem& problem, const Rot
     sol.performance.beta1c = nr.means.beta1c;
     sol.performance.beta1s = nr.means.beta1s;
   }
-  sol.summary.rhs_evaluations = model.rhs_count() - rhs_start;
+  sol.summary.rhs_evaluations = rhs_count;
   sol.summary.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return sol.converged;
 }
 
-std::vector<Eigen::MatrixXd> orbit_jacobians(RotorModel& model,
+std::vector<Eigen::MatrixXd> orbit_jacobians(const RotorModel& model, const RotorInputs& inputs,
                                              const std::vector<Eigen::VectorXd>& orbit,
-                                             double fd_eps) {
+                                             double fd_eps, long& evaluations) {
   const int P = static_cast<int>(orbit.size());
-  const int n = model.size();
-  std::vector<Eigen::MatrixXd> A(P, Eigen::MatrixXd(n, n));
-  FiniteDifference::Workspace ws;
-  ws.resize(n);
+  std::vector<Eigen::MatrixXd> A(P);
+  RotorWorkspace ws = model.workspace();
   for (int j = 0; j < P; ++j) {
     const double psi = units::kTwoPi * j / P;
-    if (FiniteDifference::jacobian(model, psi, orbit[j], fd_eps, A[j], ws) != 0)
+    if (!model.jacobian(psi, orbit[j], inputs, fd_eps, A[j], ws, evaluations))
       throw PhysicsError("the right-hand side failed at a collocation point of the orbit");
   }
   return A;

@@ -30,18 +30,18 @@ namespace rotorsweep::rotor {
 /// Harmonic-balance trim of a model with periodic coefficients (model.period() > 0). Fills
 /// `out` (method "harmonic_balance", balance_states, truncation) and returns out.converged;
 /// non-convergence is not an error (the caller may fall back on shooting).
-bool trim_rotor_balance(RotorModel& model, const TrimProblem& problem, const RotorInputs& guess,
-                        const TrimOptions& options, TrimSolution& out);
+bool trim_rotor_balance(const RotorModel& model, const TrimProblem& problem,
+                        const RotorInputs& guess, const TrimOptions& options, TrimSolution& out);
 
 /// Jacobians df/dx at the azimuths psi_j = 2 pi j / M of a harmonic-balance orbit (its fine
-/// grid, TrimSolution::balance_states), for Floquet analysis with sampled_monodromy*():
-/// central differences, steps fd_eps times the state scales (2 n right-hand sides per
-/// azimuth; forward differences at the optimal step would halve that, but their roundoff,
-/// ~1e-8 relative, breaks Liouville's det Phi = exp(T mean trace A) at the 1e-7 level). The
-/// model's inputs must be the trimmed ones. Throws PhysicsError when the right-hand side
-/// fails.
-std::vector<Eigen::MatrixXd> orbit_jacobians(RotorModel& model,
+/// grid, TrimSolution::balance_states) for the trimmed `inputs`, for Floquet analysis with
+/// sampled_monodromy*(): central differences (RotorModel::jacobian, structured by blade),
+/// steps fd_eps times the state scales (forward differences at the optimal step would halve
+/// the cost, but their roundoff, ~1e-8 relative, breaks Liouville's det Phi = exp(T mean
+/// trace A) at the 1e-7 level). `evaluations` grows by the right-hand sides used. Throws
+/// PhysicsError when the right-hand side fails.
+std::vector<Eigen::MatrixXd> orbit_jacobians(const RotorModel& model, const RotorInputs& inputs,
                                              const std::vector<Eigen::VectorXd>& orbit,
-                                             double fd_eps);
+                                             double fd_eps, long& evaluations);
 
 }  // namespace rotorsweep::rotor

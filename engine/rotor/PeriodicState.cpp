@@ -11,12 +11,12 @@ int samples_per_rev(int min_points, int blades) {
   return std::max(1, k) * blades;
 }
 
-PeriodicSamples sample_revolution(RotorModel& model, CvodeIntegrator& integrator,
-                                  const Eigen::VectorXd& x0, int K) {
+PeriodicSamples sample_revolution(const RotorModel& model, const RotorInputs& inputs,
+                                  CvodeIntegrator& integrator, const Eigen::VectorXd& x0, int K) {
   PeriodicSamples s;
   s.psi.resize(K);
   for (int k = 0; k < K; ++k) s.psi[k] = units::kTwoPi * k / K;
-  if (model.period() == 0.0) {
+  if (model.period(inputs) == 0.0) {
     s.x.assign(K, x0);
     s.end_state = x0;
   } else {
@@ -29,16 +29,30 @@ PeriodicSamples sample_revolution(RotorModel& model, CvodeIntegrator& integrator
     for (int k = 0; k + 1 < K; ++k) s.x.push_back(xs[k]);
     s.end_state = xs.back();
   }
-  s.loads.reserve(K);
-  for (int k = 0; k < K; ++k) {
-    if (model.period() == 0.0 && k > 0) {
-      // Constant coefficients: the blade loads are the same at every azimuth.
-      s.loads.push_back(s.loads.front());
-      continue;
-    }
-    s.loads.push_back(model.blade_loads(s.psi[k], s.x[k], 0));
-  }
+  sample_loads(model, inputs, s);
   return s;
+}
+
+void sample_loads(const RotorModel& model, const RotorInputs& inputs, PeriodicSamples& s) {
+  const int K = static_cast<int>(s.psi.size());
+  const int S = model.layout().blades;
+  const bool constant = model.period(inputs) == 0.0;
+  RotorWorkspace ws = model.workspace();
+  s.loads.clear();
+  s.all_loads.assign(S > 1 ? S : 0, {});
+  for (int m = 0; m < S; ++m) {
+    std::vector<BladeLoads> L;
+    L.reserve(K);
+    for (int k = 0; k < K; ++k) {
+      // Constant coefficients: the blade loads are the same at every azimuth.
+      if (constant && k > 0)
+        L.push_back(L.front());
+      else
+        L.push_back(model.blade_loads(s.psi[k], s.x[k], inputs, m, ws));
+    }
+    if (m == 0) s.loads = L;
+    if (S > 1) s.all_loads[m] = std::move(L);
+  }
 }
 
 void hub_loads(const RotorModel& model, const PeriodicSamples& samples,
@@ -49,15 +63,18 @@ void hub_loads(const RotorModel& model, const PeriodicSamples& samples,
   const double factor = model.coefficient_factor() / N;
   force.assign(K, Eigen::Vector3d::Zero());
   moment.assign(K, Eigen::Vector3d::Zero());
+  const bool every_blade = !samples.all_loads.empty();
   for (int k = 0; k < K; ++k) {
     for (int m = 0; m < N; ++m) {
+      // Blade m at psi_k sits at azimuth psi_k + 2 pi m / N = psi_j.
       const int j = (k + m * step) % K;
+      const BladeLoads& L = every_blade ? samples.all_loads[m][k] : samples.loads[j];
       const double psi = samples.psi[j];
       const double c = std::cos(psi), s = std::sin(psi);
       Eigen::Matrix3d R;
       R << c, -s, 0, s, c, 0, 0, 0, 1;  // rotating (radial, lead, up) -> fixed (aft, stbd, up)
-      force[k] += factor * (R * samples.loads[j].force);
-      moment[k] += factor * (R * samples.loads[j].moment);
+      force[k] += factor * (R * L.force);
+      moment[k] += factor * (R * L.moment);
     }
   }
 }

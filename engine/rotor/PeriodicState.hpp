@@ -17,8 +17,11 @@ namespace rotorsweep::rotor {
 struct PeriodicSamples {
   std::vector<double> psi;         ///< rad
   std::vector<Eigen::VectorXd> x;  ///< states
-  std::vector<BladeLoads> loads;   ///< reference blade's loads on the hub
-  Eigen::VectorXd end_state;       ///< x(2 pi) (equals x(0) when periodic)
+  std::vector<BladeLoads> loads;   ///< reference blade's (simulated blade 0) loads on the hub
+  /// Every simulated blade's loads, [m][k], when all blades are simulated (else empty: the
+  /// blades repeat the reference blade 2 pi / N apart).
+  std::vector<std::vector<BladeLoads>> all_loads;
+  Eigen::VectorXd end_state;  ///< x(2 pi) (equals x(0) when periodic)
 };
 
 /// Rotor coefficients and first harmonics (fixed-frame means over the revolution).
@@ -39,14 +42,21 @@ int samples_per_rev(int min_points, int blades);
 /// Integrates one revolution from x0 with outputs at the K sample azimuths and evaluates
 /// the loads there. For a constant-coefficient model (period 0) x0 is an equilibrium and
 /// the samples are x0 itself.
-PeriodicSamples sample_revolution(RotorModel& model, CvodeIntegrator& integrator,
-                                  const Eigen::VectorXd& x0, int K);
+/// `integrator` integrates the model with these inputs (a RotorOde).
+PeriodicSamples sample_revolution(const RotorModel& model, const RotorInputs& inputs,
+                                  CvodeIntegrator& integrator, const Eigen::VectorXd& x0, int K);
 
-/// Fixed-frame coefficients from the samples (all N blades, identical motion).
+/// The loads at every sample of states `x` at azimuths `psi` (fills loads and, with every
+/// blade simulated, all_loads).
+void sample_loads(const RotorModel& model, const RotorInputs& inputs, PeriodicSamples& samples);
+
+/// Fixed-frame coefficients from the samples: hub loads of all N blades; flapping and lag
+/// harmonics of the reference blade.
 RotorPerformance performance(const RotorModel& model, const PeriodicSamples& samples);
 
-/// Fixed-frame hub force and moment (coefficient form) at each sample azimuth:
-/// sum over blades m of the rotated loads of the blade at psi_k + 2 pi m / N.
+/// Fixed-frame hub force and moment (coefficient form) at each sample azimuth: the sum over
+/// blades m of the rotated loads of blade m, each blade's own loads when all are simulated,
+/// else the reference blade's at psi_k + 2 pi m / N.
 void hub_loads(const RotorModel& model, const PeriodicSamples& samples,
                std::vector<Eigen::Vector3d>& force, std::vector<Eigen::Vector3d>& moment);
 

@@ -36,9 +36,16 @@ struct RotorConfig {
   /// periodic steady state with algebraic inflow); N: every blade, for multi-blade
   /// analyses and dynamic inflow shared by the blades.
   int simulated_blades = 1;
+  /// Verification models (built from C++ only, never from a job): tau > 0 replaces
+  /// quasi-steady strip theory by aero::LaggedQuasiSteady (one state per station) and the
+  /// inflow by inflow::LaggedMomentumInflow (one shared state), each with that time
+  /// constant in rad of azimuth.
+  double section_lag_tau = 0.0;
+  double inflow_lag_tau = 0.0;
 };
 
-/// Inputs a trim iterates on.
+/// The inputs of the rotor's right-hand side: passed with every call, never stored in the
+/// model (a trim iterates on them).
 struct RotorInputs {
   double theta0 = 0.0;    ///< collective pitch at r = 0, rad
   double theta1c = 0.0;   ///< lateral cyclic, rad

@@ -1,6 +1,7 @@
 #include "engine/rotor/RotorModel.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "engine/core/GaussLegendre.hpp"
 #include "engine/core/Units.hpp"
@@ -10,27 +11,39 @@ namespace rotorsweep::rotor {
 using structure::DofMat;
 using structure::DofVec;
 
+namespace {
+
+aero::SectionModel make_section(const RotorConfig& c) {
+  const aero::QuasiSteady qs(c.airfoil, c.aero, c.lock_number, c.blade.chord);
+  if (c.section_lag_tau > 0.0) return aero::LaggedQuasiSteady(qs, c.section_lag_tau);
+  return aero::QuasiSteadySection(qs);
+}
+
+inflow::InflowModel make_inflow(const RotorConfig& c) {
+  if (c.inflow_lag_tau > 0.0) {
+    return inflow::LaggedMomentumModel(
+        inflow::LaggedMomentumInflow(c.advance_ratio, c.shaft_angle, c.inflow_lag_tau));
+  }
+  return inflow::AlgebraicInflowModel(
+      inflow::AlgebraicInflow(c.inflow, c.advance_ratio, c.shaft_angle));
+}
+
+/// Momentum theory for the starting values of every inflow model: the configured algebraic
+/// model, or uniform inflow when the inflow model has states.
+inflow::InflowParams momentum_params(const RotorConfig& c) {
+  inflow::InflowParams p = c.inflow;
+  if (c.inflow_lag_tau > 0.0) p.kind = inflow::InflowKind::kUniform;
+  return p;
+}
+
+}  // namespace
+
 RotorModel::RotorModel(const RotorConfig& config)
     : config_(config),
-      blade_(config.blade),
-      section_(config.airfoil, config.aero, config.lock_number, config.blade.chord),
-      inflow_(config.inflow, config.advance_ratio, config.shaft_angle) {
-  ndof_ = blade_.num_dofs();
-  size_ = config_.simulated_blades * 2 * ndof_;
-  for (int m = 0; m < config_.simulated_blades; ++m) {
-    for (int half = 0; half < 2; ++half) {
-      for (int i = 0; i < ndof_; ++i) {
-        StateInfo s;
-        const std::string& dof = blade_.dof_names()[i];
-        s.name = "blade" + std::to_string(m) + "." + dof + (half ? "_rate" : "");
-        s.dof = dof;
-        s.is_rate = half == 1;
-        s.blade = m;
-        s.scale = 1.0;
-        states_.push_back(s);
-      }
-    }
-  }
+      blade_(structure::RigidBlade(config.blade)),
+      section_(make_section(config)),
+      inflow_(make_inflow(config)),
+      momentum_(momentum_params(config), config.advance_ratio, config.shaft_angle) {
   // Lifting span from max(cutout, hinge) to B; drag-only span from B to the tip.
   const double r0 = std::max(config_.root_cutout, config_.blade.hinge_offset);
   const GaussRule lift = gauss_legendre(config_.aero.stations, r0, config_.tip_loss);
@@ -41,18 +54,70 @@ RotorModel::RotorModel(const RotorConfig& config)
     const GaussRule drag = gauss_legendre(n, config_.tip_loss, 1.0);
     for (int i = 0; i < n; ++i) stations_.push_back({drag.nodes[i], drag.weights[i], false});
   }
+
+  const int S = config_.simulated_blades;
+  if (S != 1 && S != config_.blades)
+    throw std::invalid_argument("simulated_blades must be 1 or the number of blades");
+  layout_.blades = S;
+  layout_.dofs = structure::num_dofs(blade_);
+  layout_.stations = static_cast<int>(stations_.size());
+  layout_.aero = config_.aerodynamics ? aero::states_per_station(section_) : 0;
+  layout_.inflow = config_.aerodynamics ? inflow::inflow_states(inflow_) : 0;
+  if (layout_.inflow > 0 && S != config_.blades && config_.advance_ratio != 0.0)
+    throw std::invalid_argument(
+        "an inflow model with states in forward flight needs every blade simulated");
+
+  states_.resize(layout_.size());
+  for (int m = 0; m < S; ++m) {
+    const std::string prefix = "blade" + std::to_string(m) + ".";
+    for (int half = 0; half < 2; ++half) {
+      for (int i = 0; i < layout_.dofs; ++i) {
+        StateInfo s = structure::dof_info(blade_, i, half == 1);
+        s.name = prefix + s.name;
+        s.blade = m;
+        states_[layout_.blade_offset(m) + half * layout_.dofs + i] = s;
+      }
+    }
+    for (int k = 0; k < layout_.stations; ++k) {
+      for (int a = 0; a < layout_.aero; ++a) {
+        StateInfo s = std::visit([&](const auto& sec) { return sec.state_info(a); }, section_);
+        s.name = prefix + "station" + std::to_string(k) + "." + s.name;
+        s.blade = m;
+        s.station = k;
+        states_[layout_.aero_offset(m, k) + a] = s;
+      }
+    }
+  }
+  for (int i = 0; i < layout_.inflow; ++i) {
+    StateInfo s = std::visit([&](const auto& inf) { return inf.state_info(i); }, inflow_);
+    s.blade = -1;
+    states_[layout_.inflow_offset() + i] = s;
+  }
 }
 
-double RotorModel::period() const {
-  const bool constant = config_.advance_ratio == 0.0 && inputs_.theta1c == 0.0 &&
-                        inputs_.theta1s == 0.0 && config_.excitation.empty();
+int RotorModel::dof_index(const std::string& name) const {
+  return std::visit([&](const auto& b) { return b.dof_index(name); }, blade_);
+}
+
+bool RotorModel::trims_momentum() const {
+  return std::visit([](const auto& i) { return i.trims_momentum(); }, inflow_);
+}
+
+double RotorModel::period(const RotorInputs& in) const {
+  const bool constant = config_.advance_ratio == 0.0 && in.theta1c == 0.0 && in.theta1s == 0.0 &&
+                        config_.excitation.empty();
   return constant ? 0.0 : units::kTwoPi;
 }
 
-std::unique_ptr<OdeSystem> RotorModel::clone() const {
-  auto copy = std::make_unique<RotorModel>(*this);
-  copy->rhs_count_ = 0;
-  return copy;
+RotorWorkspace RotorModel::workspace() const {
+  RotorWorkspace ws;
+  ws.loads.resize(stations_.size());
+  ws.kin.resize(stations_.size());
+  ws.blades.resize(layout_.blades);
+  ws.blades_p.resize(layout_.blades);
+  ws.blades_m.resize(layout_.blades);
+  for (Eigen::VectorXd* v : {&ws.f0, &ws.fp, &ws.fm, &ws.xp, &ws.xm}) v->resize(size());
+  return ws;
 }
 
 double RotorModel::coefficient_factor() const {
@@ -60,16 +125,15 @@ double RotorModel::coefficient_factor() const {
                                    config_.lock_number);
 }
 
-structure::PitchInput RotorModel::pitch_input(double psi_m) const {
-  return pitch_input(psi_m, std::cos(psi_m), std::sin(psi_m));
-}
+namespace {
 
-structure::PitchInput RotorModel::pitch_input(double psi_m, double c, double s) const {
+structure::PitchInput pitch_at(const RotorConfig& cfg, const RotorInputs& in, double psi_m,
+                               double c, double s) {
   structure::PitchInput p;
-  p.theta = inputs_.theta0 + inputs_.theta1c * c + inputs_.theta1s * s;
-  p.theta_dot = -inputs_.theta1c * s + inputs_.theta1s * c;
-  p.theta_ddot = -inputs_.theta1c * c - inputs_.theta1s * s;
-  for (const auto& e : config_.excitation) {
+  p.theta = in.theta0 + in.theta1c * c + in.theta1s * s;
+  p.theta_dot = -in.theta1c * s + in.theta1s * c;
+  p.theta_ddot = -in.theta1c * c - in.theta1s * s;
+  for (const auto& e : cfg.excitation) {
     const double arg = e.harmonic * psi_m - e.phase;
     const double n = e.harmonic;
     p.theta += e.amplitude * std::cos(arg);
@@ -79,117 +143,272 @@ structure::PitchInput RotorModel::pitch_input(double psi_m, double c, double s) 
   return p;
 }
 
-void RotorModel::blade_equations(double psi_m, const DofVec& q, const DofVec& qd, DofMat& M,
-                                 DofVec& f, std::vector<aero::SectionLoads>* loads,
-                                 std::vector<structure::PointKinematics>* kin,
-                                 Observed* obs) const {
+}  // namespace
+
+structure::PitchInput RotorModel::pitch_input(const RotorInputs& in, double psi_m) const {
+  return pitch_at(config_, in, psi_m, std::cos(psi_m), std::sin(psi_m));
+}
+
+template <class Blade, class Section, class Inflow>
+int RotorModel::blade_pass(const Blade& blade, const Section& sec, const Inflow& inf, double psi,
+                           int m, const Eigen::VectorXd& x, const RotorInputs& in,
+                           Eigen::VectorXd& xdot, BladeContribution& c, RotorWorkspace& ws,
+                           bool keep) const {
+  const int d = layout_.dofs;
+  const int off = layout_.blade_offset(m);
+  const DofVec q = x.segment(off, d);
+  const DofVec qd = x.segment(off + d, d);
+  const double psi_m = psi + units::kTwoPi * m / config_.blades;
   const double cpsi = std::cos(psi_m), spsi = std::sin(psi_m);
-  const auto pose = blade_.pose(blade_.angles(q, qd, pitch_input(psi_m, cpsi, spsi)));
-  blade_.structural(pose, q, qd, M, f);
-  if (!config_.aerodynamics) return;
-  structure::PointKinematics pk;
-  const double mu = config_.advance_ratio;
-  for (std::size_t k = 0; k < stations_.size(); ++k) {
-    const Station& st = stations_[k];
-    blade_.point(st.r, 0.0, pose, pk);
-    const Eigen::Vector3d air(mu * cpsi, -mu * spsi,
-                              -inflow_.lambda(st.r, psi_m, inputs_.lambda_i));
-    const aero::SectionLoads L = section_.loads(pk, air, st.lifting);
-    f.noalias() += st.weight * (pk.J.transpose() * L.force);
-    f.noalias() += (st.weight * L.moment) * pk.pitch_rate_dq.transpose();
-    if (L.am_mass != 0.0) {
-      const DofVec j = pk.J.transpose() * L.normal;
-      const DofVec d = pk.pitch_rate_dq.transpose();
-      M.noalias() += (st.weight * L.am_mass) *
-                     (j * j.transpose() + L.am_offset * (j * d.transpose() + d * j.transpose()) +
-                      L.am_inertia * d * d.transpose());
-    }
-    if (loads) (*loads)[k] = L;
-    if (kin) (*kin)[k] = pk;
-    if (obs) {
+  const auto pose = blade.pose(blade.angles(q, qd, pitch_at(config_, in, psi_m, cpsi, spsi)));
+  DofMat M(d, d);
+  DofVec f(d);
+  blade.structural(pose, q, qd, M, f);
+  c = BladeContribution{};
+  if (config_.aerodynamics) {
+    structure::PointKinematics pk;
+    const double mu = config_.advance_ratio;
+    const double* inflow_states = x.data() + layout_.inflow_offset();
+    const bool forcing = layout_.inflow > 0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < stations_.size(); ++k) {
+      const Station& st = stations_[k];
+      blade.point(st.r, 0.0, pose, pk);
+      const Eigen::Vector3d air(mu * cpsi, -mu * spsi,
+                                -inf.lambda(st.r, psi_m, in.lambda_i, inflow_states));
+      const int ao = layout_.aero_offset(m, static_cast<int>(k));
+      const double* s = x.data() + ao;
+      const aero::SectionLoads L = sec.loads(pk, air, st.lifting, s);
+      if (layout_.aero > 0) sec.derivative(pk, air, st.lifting, s, xdot.data() + ao);
+      f.noalias() += st.weight * (pk.J.transpose() * L.force);
+      f.noalias() += (st.weight * L.moment) * pk.pitch_rate_dq.transpose();
+      if (L.am_mass != 0.0) {
+        const DofVec j = pk.J.transpose() * L.normal;
+        const DofVec dr = pk.pitch_rate_dq.transpose();
+        M.noalias() +=
+            (st.weight * L.am_mass) *
+            (j * j.transpose() + L.am_offset * (j * dr.transpose() + dr * j.transpose()) +
+             L.am_inertia * dr * dr.transpose());
+      }
+      if (keep) {
+        ws.loads[k] = L;
+        ws.kin[k] = pk;
+      }
       // Steady parts only: the apparent-mass acceleration terms average out over a period.
-      obs->Fz += st.weight * L.force.z();
-      obs->Mz +=
+      c.Fz += st.weight * L.force.z();
+      c.Mz +=
           st.weight * (pk.p.x() * L.force.y() - pk.p.y() * L.force.x() + L.moment * pk.frame(2, 0));
+      if (forcing) moment += st.weight * (pk.p.cross(L.force) + L.moment * pk.frame.col(0));
+    }
+    if (forcing) {
+      // Rotating (radial, lead, up) -> fixed (aft, starboard, up) at the blade's azimuth.
+      const double cf = coefficient_factor() / layout_.blades;
+      c.forcing.CT = cf * c.Fz;
+      c.forcing.CMx = cf * (cpsi * moment.x() - spsi * moment.y());
+      c.forcing.CMy = cf * (spsi * moment.x() + cpsi * moment.y());
     }
   }
-}
-
-int RotorModel::rhs(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
-  return evaluate(psi, x, xdot, nullptr);
-}
-
-int RotorModel::rhs_observed(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot,
-                             Observed& obs) {
-  obs = Observed{};
-  const int rc = evaluate(psi, x, xdot, &obs);
-  const int ib = blade_.dof_index("flap");
-  obs.beta = ib >= 0 ? x(ib) : config_.blade.precone;
-  obs.beta_cos = obs.beta * std::cos(psi);
-  obs.beta_sin = obs.beta * std::sin(psi);
-  return rc;
-}
-
-int RotorModel::evaluate(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot,
-                         Observed* obs) {
-  ++rhs_count_;
-  DofMat M(ndof_, ndof_);
-  DofVec f(ndof_);
-  for (int m = 0; m < config_.simulated_blades; ++m) {
-    const int off = blade_offset(m);
-    const DofVec q = x.segment(off, ndof_);
-    const DofVec qd = x.segment(off + ndof_, ndof_);
-    const double psi_m = psi + units::kTwoPi * m / config_.blades;
-    blade_equations(psi_m, q, qd, M, f, nullptr, nullptr, m == 0 ? obs : nullptr);
-    const DofVec qdd = M.llt().solve(f);
-    if (!qdd.allFinite()) return 1;  // recoverable: the integrator retries a smaller step
-    xdot.segment(off, ndof_) = qd;
-    xdot.segment(off + ndof_, ndof_) = qdd;
-  }
+  const DofVec qdd = M.llt().solve(f);
+  if (!qdd.allFinite()) return 1;  // recoverable: the integrator retries a smaller step
+  xdot.segment(off, d) = qd;
+  xdot.segment(off + d, d) = qdd;
+  const int ib = blade.dof_index("flap");
+  c.beta = ib >= 0 ? q(ib) : config_.blade.precone;
+  c.beta_cos = c.beta * cpsi;
+  c.beta_sin = c.beta * spsi;
   return 0;
 }
 
-BladeLoads RotorModel::blade_loads(double psi, const Eigen::VectorXd& x, int m) const {
-  BladeLoads out;
-  const int off = blade_offset(m);
-  const DofVec q = x.segment(off, ndof_);
-  const DofVec qd = x.segment(off + ndof_, ndof_);
-  const double psi_m = psi + units::kTwoPi * m / config_.blades;
-  DofMat M(ndof_, ndof_);
-  DofVec f(ndof_);
-  std::vector<aero::SectionLoads> loads(stations_.size());
-  std::vector<structure::PointKinematics> kin(stations_.size());
-  blade_equations(psi_m, q, qd, M, f, &loads, &kin);
-  const DofVec qdd = M.llt().solve(f);
-  const auto ang = blade_.angles(q, qd, pitch_input(psi_m));
-  Eigen::Vector3d fi, mi;
-  blade_.inertial_resultant(blade_.pose(ang), qdd, fi, mi);
-  if (config_.aerodynamics) {
-    for (std::size_t k = 0; k < stations_.size(); ++k) {
-      const auto& L = loads[k];
-      const auto& pk = kin[k];
-      Eigen::Vector3d force = L.force;
-      double moment = L.moment;
-      if (L.am_mass != 0.0) {  // acceleration part of the noncirculatory loads
-        const double an = L.normal.dot(pk.J * qdd);
-        const double dq = pk.pitch_rate_dq.dot(qdd);
-        force -= L.am_mass * (an + L.am_offset * dq) * L.normal;
-        moment -= L.am_mass * (L.am_offset * an + L.am_inertia * dq);
-      }
-      const Eigen::Vector3d span_axis = pk.frame.col(0);
-      out.aero_force += stations_[k].weight * force;
-      out.aero_moment += stations_[k].weight * (pk.p.cross(force) + moment * span_axis);
+template <class Inflow>
+void RotorModel::inflow_pass(const Inflow& inf, const Eigen::VectorXd& x,
+                             const std::vector<BladeContribution>& blades,
+                             Eigen::VectorXd& xdot) const {
+  inflow::InflowForcing F;
+  for (const auto& b : blades) {
+    F.CT += b.forcing.CT;
+    F.CMx += b.forcing.CMx;
+    F.CMy += b.forcing.CMy;
+  }
+  const int io = layout_.inflow_offset();
+  inf.derivative(F, x.data() + io, xdot.data() + io);
+}
+
+int RotorModel::all_blades(double psi, const Eigen::VectorXd& x, const RotorInputs& in,
+                           Eigen::VectorXd& xdot, std::vector<BladeContribution>& c,
+                           RotorWorkspace& ws) const {
+  return std::visit(
+      [&](const auto& blade, const auto& sec, const auto& inf) {
+        for (int m = 0; m < layout_.blades; ++m)
+          if (blade_pass(blade, sec, inf, psi, m, x, in, xdot, c[m], ws, false) != 0) return 1;
+        return 0;
+      },
+      blade_, section_, inflow_);
+}
+
+void RotorModel::inflow_derivative(const Eigen::VectorXd& x,
+                                   const std::vector<BladeContribution>& c,
+                                   Eigen::VectorXd& xdot) const {
+  if (layout_.inflow == 0) return;
+  std::visit([&](const auto& inf) { inflow_pass(inf, x, c, xdot); }, inflow_);
+}
+
+int RotorModel::rhs(double psi, const Eigen::VectorXd& x, const RotorInputs& in,
+                    Eigen::VectorXd& xdot, RotorWorkspace& ws, Observed* obs) const {
+  if (all_blades(psi, x, in, xdot, ws.blades, ws) != 0) return 1;
+  inflow_derivative(x, ws.blades, xdot);
+  if (obs) {
+    *obs = Observed{};
+    const double w = 1.0 / layout_.blades;
+    for (const auto& b : ws.blades) {
+      obs->Fz += w * b.Fz;
+      obs->Mz += w * b.Mz;
+      obs->beta += w * b.beta;
+      obs->beta_cos += w * b.beta_cos;
+      obs->beta_sin += w * b.beta_sin;
     }
   }
-  out.inertial_force = fi;
-  out.force = out.aero_force - fi;
-  out.moment = out.aero_moment - mi;
-  out.beta = ang.a(0);
-  out.zeta = ang.a(1);
-  const int it = blade_.dof_index("torsion");
-  out.phi = it >= 0 ? q(it) : 0.0;
-  out.pitch = ang.a(2);
+  return xdot.allFinite() ? 0 : 1;
+}
+
+bool RotorModel::jacobian(double psi, const Eigen::VectorXd& x, const RotorInputs& in, double eps,
+                          Eigen::MatrixXd& A, RotorWorkspace& ws, long& evaluations) const {
+  const int n = size();
+  A.resize(n, n);
+  A.setZero();
+  const int S = layout_.blades, nb = layout_.per_blade(), io = layout_.inflow_offset();
+  const int ni = layout_.inflow;
+  // Base forcing shares (for the inflow rows of blade columns).
+  if (all_blades(psi, x, in, ws.f0, ws.blades, ws) != 0) return false;
+  ++evaluations;
+  std::vector<BladeContribution> shares = ws.blades;
+  for (int j = 0; j < nb; ++j) {
+    ws.xp = x;
+    ws.xm = x;
+    std::vector<double> h(S);
+    for (int m = 0; m < S; ++m) {
+      const int i = layout_.blade_state(m, j);
+      h[m] = eps * states_[i].scale;
+      ws.xp(i) += h[m];
+      ws.xm(i) -= h[m];
+    }
+    if (all_blades(psi, ws.xp, in, ws.fp, ws.blades_p, ws) != 0) return false;
+    if (all_blades(psi, ws.xm, in, ws.fm, ws.blades_m, ws) != 0) return false;
+    evaluations += 2;
+    for (int m = 0; m < S; ++m) {
+      const int col = layout_.blade_state(m, j);
+      const double inv = 1.0 / (2.0 * h[m]);
+      // Blade m's rows: its coordinates, rates and section states.
+      const int bo = layout_.blade_offset(m), d2 = 2 * layout_.dofs;
+      A.block(bo, col, d2, 1) = (ws.fp.segment(bo, d2) - ws.fm.segment(bo, d2)) * inv;
+      const int na = layout_.stations * layout_.aero;
+      if (na > 0) {
+        const int ao = layout_.aero_offset(m, 0);
+        A.block(ao, col, na, 1) = (ws.fp.segment(ao, na) - ws.fm.segment(ao, na)) * inv;
+      }
+      if (ni > 0) {
+        // Inflow rows: the forcing with only blade m's share perturbed (the inflow states
+        // themselves are unperturbed in these columns).
+        std::vector<BladeContribution> cp = shares, cm = shares;
+        cp[m] = ws.blades_p[m];
+        cm[m] = ws.blades_m[m];
+        inflow_derivative(x, cp, ws.fp);
+        inflow_derivative(x, cm, ws.fm);
+        A.block(io, col, ni, 1) = (ws.fp.segment(io, ni) - ws.fm.segment(io, ni)) * inv;
+      }
+    }
+  }
+  for (int i = io; i < io + ni; ++i) {
+    const double h = eps * states_[i].scale;
+    ws.xp = x;
+    ws.xm = x;
+    ws.xp(i) += h;
+    ws.xm(i) -= h;
+    if (rhs(psi, ws.xp, in, ws.fp, ws) != 0 || rhs(psi, ws.xm, in, ws.fm, ws) != 0) return false;
+    evaluations += 2;
+    A.col(i) = (ws.fp - ws.fm) / (2.0 * h);
+  }
+  return A.allFinite();
+}
+
+BladeLoads RotorModel::blade_loads(double psi, const Eigen::VectorXd& x, const RotorInputs& in,
+                                   int m, RotorWorkspace& ws) const {
+  BladeLoads out;
+  const int d = layout_.dofs;
+  const int off = layout_.blade_offset(m);
+  const DofVec q = x.segment(off, d);
+  const DofVec qd = x.segment(off + d, d);
+  const double psi_m = psi + units::kTwoPi * m / config_.blades;
+  Eigen::VectorXd xdot(size());
+  BladeContribution c;
+  std::visit(
+      [&](const auto& blade, const auto& sec, const auto& inf) {
+        blade_pass(blade, sec, inf, psi, m, x, in, xdot, c, ws, true);
+      },
+      blade_, section_, inflow_);
+  const DofVec qdd = xdot.segment(off + d, d);
+  std::visit(
+      [&](const auto& blade) {
+        const auto ang = blade.angles(q, qd, pitch_input(in, psi_m));
+        Eigen::Vector3d fi, mi;
+        blade.inertial_resultant(blade.pose(ang), qdd, fi, mi);
+        if (config_.aerodynamics) {
+          for (std::size_t k = 0; k < stations_.size(); ++k) {
+            const auto& L = ws.loads[k];
+            const auto& pk = ws.kin[k];
+            Eigen::Vector3d force = L.force;
+            double moment = L.moment;
+            if (L.am_mass != 0.0) {  // acceleration part of the noncirculatory loads
+              const double an = L.normal.dot(pk.J * qdd);
+              const double dq = pk.pitch_rate_dq.dot(qdd);
+              force -= L.am_mass * (an + L.am_offset * dq) * L.normal;
+              moment -= L.am_mass * (L.am_offset * an + L.am_inertia * dq);
+            }
+            const Eigen::Vector3d span_axis = pk.frame.col(0);
+            out.aero_force += stations_[k].weight * force;
+            out.aero_moment += stations_[k].weight * (pk.p.cross(force) + moment * span_axis);
+          }
+        }
+        out.inertial_force = fi;
+        out.force = out.aero_force - fi;
+        out.moment = out.aero_moment - mi;
+        out.beta = ang.a(0);
+        out.zeta = ang.a(1);
+        const int it = blade.dof_index("torsion");
+        out.phi = it >= 0 ? q(it) : 0.0;
+        out.pitch = ang.a(2);
+      },
+      blade_);
   return out;
+}
+
+Eigen::VectorXd RotorModel::initial_state(const RotorInputs& in, double lambda_i) const {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(size());
+  // The uniform induced inflow is the first inflow state of every model of the family so far.
+  if (layout_.inflow > 0) x(layout_.inflow_offset()) = lambda_i;
+  if (layout_.aero > 0) {
+    std::visit(
+        [&](const auto& blade, const auto& sec, const auto& inf) {
+          for (int m = 0; m < layout_.blades; ++m) {
+            const int d = layout_.dofs;
+            const DofVec q = x.segment(layout_.blade_offset(m), d);
+            const DofVec qd = DofVec::Zero(d);
+            const double psi_m = units::kTwoPi * m / config_.blades;
+            const auto pose = blade.pose(blade.angles(q, qd, pitch_input(in, psi_m)));
+            structure::PointKinematics pk;
+            for (std::size_t k = 0; k < stations_.size(); ++k) {
+              blade.point(stations_[k].r, 0.0, pose, pk);
+              const Eigen::Vector3d air(config_.advance_ratio * std::cos(psi_m),
+                                        -config_.advance_ratio * std::sin(psi_m),
+                                        -inf.lambda(stations_[k].r, psi_m, in.lambda_i,
+                                                    x.data() + layout_.inflow_offset()));
+              sec.steady_state(pk, air, stations_[k].lifting,
+                               x.data() + layout_.aero_offset(m, static_cast<int>(k)));
+            }
+          }
+        },
+        blade_, section_, inflow_);
+  }
+  return x;
 }
 
 }  // namespace rotorsweep::rotor

@@ -2,83 +2,121 @@
 /// \file RotorModel.hpp
 /// Assembly of blades, section aerodynamics and inflow into one first-order system.
 ///
-/// State layout (offsets fixed at construction): for each simulated blade m, its
-/// coordinates q then their rates q'; then the aerodynamic states of every station of every
-/// blade; then the inflow states (none for the algebraic models of this version). Blade m
-/// sits at azimuth psi_m = psi + 2 pi m / N.
+/// The model is immutable once built (Pinocchio's Model): blade structure, section model and
+/// inflow model are members of their families (structure::BladeModel, aero::SectionModel,
+/// inflow::InflowModel), their states laid out once (StateLayout). Every evaluation takes the
+/// inputs (controls, excitation-free trim parameters, mean induced inflow) and a per-thread
+/// RotorWorkspace explicitly, so one model serves any number of threads and jobs, and a
+/// result never depends on what was evaluated before.
+///
+/// Right-hand side in two passes: every simulated blade m at its azimuth psi_m = psi +
+/// 2 pi m / N (its structure, the kinematics of each station, the section loads from the
+/// station's kinematics and states, the section states' derivatives) gives its derivatives
+/// and its share of the inflow forcing; then the inflow states' derivatives from the summed
+/// forcing. With algebraic inflow the second pass is empty.
 
 #include <memory>
 #include <vector>
 
-#include "engine/aero/QuasiSteady.hpp"
+#include "engine/aero/SectionModel.hpp"
 #include "engine/core/OdeSystem.hpp"
-#include "engine/inflow/AlgebraicInflow.hpp"
+#include "engine/inflow/InflowModel.hpp"
 #include "engine/rotor/BladeLoads.hpp"
 #include "engine/rotor/RotorConfig.hpp"
-#include "engine/structure/RigidBlade.hpp"
+#include "engine/rotor/RotorWorkspace.hpp"
+#include "engine/rotor/StateLayout.hpp"
+#include "engine/structure/BladeModel.hpp"
 
 namespace rotorsweep::rotor {
 
-class RotorModel final : public OdeSystem {
+class RotorModel {
  public:
+  /// Throws SpecError for inconsistent blade parameters (spring sizing) and
+  /// std::invalid_argument for an inconsistent configuration (simulated blade count).
   explicit RotorModel(const RotorConfig& config);
 
-  int size() const override { return size_; }
-  int rhs(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override;
-  const std::vector<StateInfo>& states() const override { return states_; }
-  double period() const override;
-  std::unique_ptr<OdeSystem> clone() const override;
-
+  int size() const { return layout_.size(); }
+  const StateLayout& layout() const { return layout_; }
+  const std::vector<StateInfo>& states() const { return states_; }
   const RotorConfig& config() const { return config_; }
-  const structure::RigidBlade& blade() const { return blade_; }
-  const inflow::AlgebraicInflow& inflow() const { return inflow_; }
-  const RotorInputs& inputs() const { return inputs_; }
-  void set_inputs(const RotorInputs& inputs) { inputs_ = inputs; }
+  const structure::BladeModel& blade() const { return blade_; }
+  const aero::SectionModel& section() const { return section_; }
+  const inflow::InflowModel& inflow() const { return inflow_; }
+  /// The algebraic inflow of the configuration (momentum formulas, gradients), whatever the
+  /// inflow model: trims use it for starting values.
+  const inflow::AlgebraicInflow& momentum() const { return momentum_; }
+  /// Index of a blade coordinate ("flap", "lag", "torsion") in q, or -1 when held.
+  int dof_index(const std::string& name) const;
+  int num_dofs() const { return layout_.dofs; }
+  /// Whether lambda_i is a trim unknown fixed by momentum theory (algebraic uniform / linear).
+  bool trims_momentum() const;
 
-  /// Quantities whose azimuthal means give the trim residuals without sampling: the
-  /// reference blade's aerodynamic force along the shaft (Fz) and moment about it (Mz), over
-  /// I_beta Omega^2 / R and I_beta Omega^2, and beta, beta cos psi, beta sin psi (rad).
+  /// Period of the coefficients for these inputs: 0 in hover (and axial flight) without
+  /// cyclic pitch or excitation, else 2 pi.
+  double period(const RotorInputs& in) const;
+
+  /// A workspace sized for this model (one per thread).
+  RotorWorkspace workspace() const;
+
+  /// Rotor-level quantities whose azimuthal means give the trim residuals without sampling,
+  /// averaged over the simulated blades: aerodynamic force along the shaft (Fz) and moment
+  /// about it (Mz), over I_beta Omega^2 / R and I_beta Omega^2, and beta, beta cos psi_m,
+  /// beta sin psi_m (rad).
   struct Observed {
     double Fz = 0.0, Mz = 0.0, beta = 0.0, beta_cos = 0.0, beta_sin = 0.0;
   };
-  /// rhs() that also returns the observed quantities at (psi, x).
-  int rhs_observed(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot, Observed& obs);
+
+  /// x' = f(psi, x; inputs). 0 ok, 1 recoverable (a singular mass matrix or a non-finite
+  /// derivative). Fills `obs` when non-null. Never throws.
+  int rhs(double psi, const Eigen::VectorXd& x, const RotorInputs& in, Eigen::VectorXd& xdot,
+          RotorWorkspace& ws, Observed* obs = nullptr) const;
+
+  /// df/dx by central differences with steps eps * scale_j, using the block structure: the
+  /// local state j of every simulated blade is perturbed at once (a blade's block depends on
+  /// another's only through the inflow states), the inflow rows of each column recomputed from
+  /// that blade's share of the forcing; the inflow states' columns one by one. Equals the
+  /// column-by-column differences to roundoff. `evaluations` is increased by the number of
+  /// full right-hand sides it cost. Returns false when a right-hand side fails.
+  bool jacobian(double psi, const Eigen::VectorXd& x, const RotorInputs& in, double eps,
+                Eigen::MatrixXd& A, RotorWorkspace& ws, long& evaluations) const;
 
   /// Blade pitch (controls + excitation) at blade azimuth psi_m.
-  structure::PitchInput pitch_input(double psi_m) const;
-  /// The same with cos psi_m and sin psi_m already known.
-  structure::PitchInput pitch_input(double psi_m, double cos_psi, double sin_psi) const;
-  /// Loads blade `m` (simulated) puts on the hub at azimuth psi, state x.
-  BladeLoads blade_loads(double psi, const Eigen::VectorXd& x, int m) const;
-  /// Offset of blade m's coordinates in the state vector.
-  int blade_offset(int m) const { return m * 2 * ndof_; }
-  int num_dofs() const { return ndof_; }
+  structure::PitchInput pitch_input(const RotorInputs& in, double psi_m) const;
+  /// Loads simulated blade `m` puts on the hub at azimuth psi, state x.
+  BladeLoads blade_loads(double psi, const Eigen::VectorXd& x, const RotorInputs& in, int m,
+                         RotorWorkspace& ws) const;
+  /// A starting state: blades at rest at the precone, section states at their steady values
+  /// for the rest kinematics, inflow states at the mean induced inflow `lambda_i` (e.g. a
+  /// momentum estimate).
+  Eigen::VectorXd initial_state(const RotorInputs& in, double lambda_i) const;
   /// Coefficient factor sigma a / gamma (blade force over I_beta Omega^2 / R -> C per blade).
   double coefficient_factor() const;
 
  private:
-  /// rhs() of every simulated blade; fills `obs` (reference blade) when non-null.
-  int evaluate(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot, Observed* obs);
   struct Station {
     double r, weight;
     bool lifting;
   };
-  /// Mass matrix and right side of blade m: M q'' = f. Also returns aero loads per station
-  /// through `loads` when non-null.
-  void blade_equations(double psi_m, const structure::DofVec& q, const structure::DofVec& qd,
-                       structure::DofMat& M, structure::DofVec& f,
-                       std::vector<aero::SectionLoads>* loads,
-                       std::vector<structure::PointKinematics>* kin, Observed* obs = nullptr) const;
+  template <class Blade, class Section, class Inflow>
+  int blade_pass(const Blade& blade, const Section& sec, const Inflow& inf, double psi, int m,
+                 const Eigen::VectorXd& x, const RotorInputs& in, Eigen::VectorXd& xdot,
+                 BladeContribution& c, RotorWorkspace& ws, bool keep) const;
+  template <class Inflow>
+  void inflow_pass(const Inflow& inf, const Eigen::VectorXd& x,
+                   const std::vector<BladeContribution>& blades, Eigen::VectorXd& xdot) const;
+  int all_blades(double psi, const Eigen::VectorXd& x, const RotorInputs& in, Eigen::VectorXd& xdot,
+                 std::vector<BladeContribution>& c, RotorWorkspace& ws) const;
+  void inflow_derivative(const Eigen::VectorXd& x, const std::vector<BladeContribution>& c,
+                         Eigen::VectorXd& xdot) const;
 
   RotorConfig config_;
-  structure::RigidBlade blade_;
-  aero::QuasiSteady section_;
-  inflow::AlgebraicInflow inflow_;
-  RotorInputs inputs_;
+  structure::BladeModel blade_;
+  aero::SectionModel section_;
+  inflow::InflowModel inflow_;
+  inflow::AlgebraicInflow momentum_;
   std::vector<Station> stations_;
+  StateLayout layout_;
   std::vector<StateInfo> states_;
-  int ndof_ = 0;
-  int size_ = 0;
 };
 
 }  // namespace rotorsweep::rotor

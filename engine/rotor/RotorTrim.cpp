@@ -13,6 +13,28 @@ namespace rotorsweep::rotor {
 
 namespace {
 
+/// The rotor at inputs that the shooting's Newton iteration changes (it points to them).
+class ShootingRotor final : public OdeSystem {
+ public:
+  ShootingRotor(const RotorModel& model, const RotorInputs* inputs)
+      : model_(&model), inputs_(inputs), ws_(model.workspace()) {}
+  int size() const override { return model_->size(); }
+  int rhs(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
+    ++rhs_count_;
+    return model_->rhs(psi, x, *inputs_, xdot, ws_);
+  }
+  const std::vector<StateInfo>& states() const override { return model_->states(); }
+  double period() const override { return model_->period(*inputs_); }
+  std::unique_ptr<OdeSystem> clone() const override {
+    return std::make_unique<ShootingRotor>(*model_, inputs_);  // single-thread use only
+  }
+
+ private:
+  const RotorModel* model_;
+  const RotorInputs* inputs_;
+  RotorWorkspace ws_;
+};
+
 /// The rotor with five quadrature states appended (the integrals over azimuth of the
 /// observed aerodynamic thrust and torque and of beta, beta cos psi, beta sin psi), so one
 /// integration over a revolution gives the periodicity defect and the trim quantities
@@ -20,7 +42,8 @@ namespace {
 class ObservedRotor final : public OdeSystem {
  public:
   static constexpr int kExtra = 5;
-  explicit ObservedRotor(RotorModel& model) : model_(&model) {
+  ObservedRotor(const RotorModel& model, const RotorInputs* inputs)
+      : model_(&model), inputs_(inputs), ws_(model.workspace()) {
     states_ = model.states();
     for (const char* name : {"int_Fz", "int_Mz", "int_beta", "int_beta_cos", "int_beta_sin"}) {
       StateInfo s;
@@ -37,20 +60,22 @@ class ObservedRotor final : public OdeSystem {
     const int n = model_->size();
     head_ = x.head(n);
     RotorModel::Observed o;
-    const int rc = model_->rhs_observed(psi, head_, head_dot_, o);
+    const int rc = model_->rhs(psi, head_, *inputs_, head_dot_, ws_, &o);
     if (rc != 0) return rc;
     xdot.head(n) = head_dot_;
     xdot.tail<kExtra>() << o.Fz, o.Mz, o.beta, o.beta_cos, o.beta_sin;
     return 0;
   }
   const std::vector<StateInfo>& states() const override { return states_; }
-  double period() const override { return model_->period(); }
+  double period() const override { return model_->period(*inputs_); }
   std::unique_ptr<OdeSystem> clone() const override {
-    return std::make_unique<ObservedRotor>(*this);  // shares the model: single-thread use only
+    return std::make_unique<ObservedRotor>(*model_, inputs_);  // single-thread use only
   }
 
  private:
-  RotorModel* model_;
+  const RotorModel* model_;
+  const RotorInputs* inputs_;
+  RotorWorkspace ws_;
   std::vector<StateInfo> states_;
   Eigen::VectorXd head_, head_dot_;
 };
@@ -64,24 +89,27 @@ TrimMeans means(const RotorModel& model, const Eigen::VectorXd& end) {
 }
 
 /// Newton shooting (see RotorTrim.hpp).
-TrimSolution trim_rotor_shooting(RotorModel& model, const TrimProblem& problem,
+TrimSolution trim_rotor_shooting(const RotorModel& model, const TrimProblem& problem,
                                  const RotorInputs& guess, const TrimOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
-  const long rhs_start = model.rhs_count();
   const auto& cfg = model.config();
   const TrimUnknowns tu = trim_unknowns(model, problem);
   const int n = model.size();
   const int N = n + tu.size();
-  RotorInputs in = initial_inputs(model, problem, tu, guess);
-  model.set_inputs(in);
+  double induced = 0.0;
+  RotorInputs in = initial_inputs(model, problem, tu, guess, &induced);
+  RotorInputs current = in;  // the inputs the integrations see
 
-  CvodeIntegrator integ(model, opt.integ);
-  ObservedRotor observed(model);
+  ShootingRotor rotor(model, &current);
+  CvodeIntegrator integ(rotor, opt.integ);
+  ObservedRotor observed(model, &current);
   CvodeIntegrator integ_obs(observed, opt.integ);
+  RotorWorkspace ws = model.workspace();
   Eigen::VectorXd xa = Eigen::VectorXd::Zero(n + ObservedRotor::kExtra);
   const int K_out = samples_per_rev(opt.samples, cfg.blades);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-  if (model.period() != 0.0) {
+  Eigen::VectorXd x = model.initial_state(in, induced);
+  const bool periodic = trim_period(model, tu, in) != 0.0;
+  if (periodic) {
     for (int k = 0; k < opt.transient_periods; ++k) x = integ.integrate(0.0, x, units::kTwoPi);
   }
 
@@ -92,15 +120,13 @@ TrimSolution trim_rotor_shooting(RotorModel& model, const TrimProblem& problem,
   // Trim quantities of the current unknowns: exact azimuthal means from the quadrature
   // states (periodic coefficients) or the equilibrium's loads (constant coefficients).
   auto evaluate = [&](const Eigen::VectorXd& x0, Eigen::VectorXd& defect, TrimMeans& m) {
-    if (model.period() == 0.0) {
+    if (!periodic) {
       Eigen::VectorXd xdot(n);
-      if (model.rhs(0.0, x0, xdot) != 0) return false;
+      RotorModel::Observed o;
+      if (model.rhs(0.0, x0, current, xdot, ws, &o) != 0) return false;
+      o.beta_cos = o.beta_sin = 0.0;  // constant coefficients: no first harmonics
       defect = xdot;
-      const BladeLoads b = model.blade_loads(0.0, x0, 0);
-      const double f = model.coefficient_factor();
-      m.CT = f * b.force.z();
-      m.CQ = -f * b.moment.z();
-      m.beta0 = b.beta;
+      m = trim_means(model, o);
       return true;
     }
     xa.head(n) = x0;
@@ -113,7 +139,7 @@ TrimSolution trim_rotor_shooting(RotorModel& model, const TrimProblem& problem,
   auto residual = [&](const Eigen::VectorXd& uu, Eigen::VectorXd& F) -> int {
     RotorInputs trial = in;
     apply_parameters(tu, uu.tail(tu.size()), trial);
-    model.set_inputs(trial);
+    current = trial;
     Eigen::VectorXd defect(n);
     TrimMeans p;
     try {
@@ -160,10 +186,10 @@ TrimSolution trim_rotor_shooting(RotorModel& model, const TrimProblem& problem,
 
   TrimSolution sol;
   apply_parameters(tu, u.tail(tu.size()), in);
-  model.set_inputs(in);
+  current = in;
   sol.inputs = in;
   sol.x0 = u.head(n);
-  sol.samples = sample_revolution(model, integ, sol.x0, K_out);
+  sol.samples = sample_revolution(model, in, integ, sol.x0, K_out);
   sol.performance = performance(model, sol.samples);
   {  // the exact means replace the sampled ones
     Eigen::VectorXd defect(n);
@@ -172,17 +198,16 @@ TrimSolution trim_rotor_shooting(RotorModel& model, const TrimProblem& problem,
     sol.performance.CT = m.CT;
     sol.performance.CQ = m.CQ;
     sol.performance.beta0 = m.beta0;
-    if (model.period() != 0.0) {
+    if (periodic) {
       sol.performance.beta1c = m.beta1c;
       sol.performance.beta1s = m.beta1s;
     }
   }
-  sol.periodicity_defect =
-      model.period() == 0.0 ? 0.0 : (sol.samples.end_state - sol.x0).cwiseAbs().maxCoeff();
-  sol.method = model.period() == 0.0 ? "equilibrium" : "shooting";
+  sol.periodicity_defect = !periodic ? 0.0 : (sol.samples.end_state - sol.x0).cwiseAbs().maxCoeff();
+  sol.method = !periodic ? "equilibrium" : "shooting";
   sol.converged = ks.termination == "ok";
   sol.summary = ks;
-  sol.summary.rhs_evaluations = model.rhs_count() - rhs_start;
+  sol.summary.rhs_evaluations = rotor.rhs_count() + observed.rhs_count();
   sol.summary.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return sol;
@@ -190,9 +215,17 @@ TrimSolution trim_rotor_shooting(RotorModel& model, const TrimProblem& problem,
 
 }  // namespace
 
-TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const RotorInputs& guess,
-                        const TrimOptions& opt) {
-  if (opt.method == PeriodicMethod::kHarmonicBalance && model.period() != 0.0) {
+double trim_period(const RotorModel& model, const TrimUnknowns& u, const RotorInputs& in) {
+  for (int c : u.control)
+    if (c != 0) return units::kTwoPi;  // trimmed cyclic: periodic coefficients
+  return model.period(in);
+}
+
+TrimSolution trim_rotor(const RotorModel& model, const TrimProblem& problem,
+                        const RotorInputs& guess, const TrimOptions& opt) {
+  const TrimUnknowns u = trim_unknowns(model, problem);
+  const RotorInputs start = initial_inputs(model, problem, u, guess);
+  if (opt.method == PeriodicMethod::kHarmonicBalance && trim_period(model, u, start) != 0.0) {
     TrimSolution hb;
     if (trim_rotor_balance(model, problem, guess, opt, hb)) return hb;
     // Not converged: shooting from the same guess, with the balance's account in the message.

@@ -65,10 +65,15 @@ struct TrimSolution {
   Summary summary;
 };
 
-/// Trims `model` starting from `guess` (its controls are the initial guess). The model's
-/// inputs are left at the solution. Never throws for non-convergence (converged = false,
-/// summary.termination says why); throws PhysicsError when an integration fails outright.
-TrimSolution trim_rotor(RotorModel& model, const TrimProblem& problem, const RotorInputs& guess,
-                        const TrimOptions& options);
+/// Trims `model` starting from `guess` (its controls are the initial guess). Never throws for
+/// non-convergence (converged = false, summary.termination says why); throws PhysicsError when an
+/// integration fails outright.
+TrimSolution trim_rotor(const RotorModel& model, const TrimProblem& problem,
+                        const RotorInputs& guess, const TrimOptions& options);
+
+struct TrimUnknowns;
+/// The period of the trim problem's coefficients: 2 pi when a cyclic control is trimmed or
+/// the inputs make the coefficients periodic (forward flight, cyclic, excitation), else 0.
+double trim_period(const RotorModel& model, const TrimUnknowns& u, const RotorInputs& in);
 
 }  // namespace rotorsweep::rotor

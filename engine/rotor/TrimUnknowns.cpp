@@ -23,7 +23,7 @@ TrimUnknowns trim_unknowns(const RotorModel& model, const TrimProblem& problem) 
   u.wind_tunnel = problem.wind_tunnel;
   u.hover = cfg.advance_ratio == 0.0 && cfg.excitation.empty() && problem.beta1c_target == 0.0 &&
             problem.beta1s_target == 0.0;
-  u.momentum = model.inflow().uses_momentum();
+  u.momentum = model.trims_momentum();
   if (problem.wind_tunnel) {
     u.control.push_back(0);
     if (!u.hover) {
@@ -35,29 +35,33 @@ TrimUnknowns trim_unknowns(const RotorModel& model, const TrimProblem& problem) 
 }
 
 RotorInputs initial_inputs(const RotorModel& model, const TrimProblem& problem,
-                           const TrimUnknowns& u, const RotorInputs& guess) {
+                           const TrimUnknowns& u, const RotorInputs& guess,
+                           double* induced_estimate) {
   const auto& cfg = model.config();
   const double mu = cfg.advance_ratio;
   RotorInputs in = guess;
   if (problem.wind_tunnel && u.hover) in.theta1c = in.theta1s = 0.0;
   const double sa = cfg.solidity * cfg.airfoil.lift_slope;
   const double lam_c = mu * std::tan(cfg.shaft_angle);
-  if (u.momentum) {
+  double li = 0.0;  // induced inflow estimate (an input with algebraic inflow, else a guess)
+  const bool induced = u.momentum || model.layout().inflow > 0;
+  if (induced) {
     // Blade-element / momentum estimate of the thrust for the starting inflow.
     double ct = problem.wind_tunnel ? problem.CT_target : 0.0;
     if (!problem.wind_tunnel) {
       for (int it = 0; it < 20; ++it) {
-        const double lam = lam_c + model.inflow().momentum_lambda_i(ct);
+        const double lam = lam_c + model.momentum().momentum_lambda_i(ct);
         ct = 0.5 * sa * (in.theta0 / 3.0 * (1.0 + 1.5 * mu * mu) - 0.5 * lam);
       }
     }
-    in.lambda_i = model.inflow().momentum_lambda_i(ct);
+    li = model.momentum().momentum_lambda_i(ct);
+    if (u.momentum) in.lambda_i = li;
   }
   if (problem.wind_tunnel && guess.theta0 == 0.0) {
-    const double lam =
-        cfg.inflow.kind == inflow::InflowKind::kConstant ? cfg.inflow.lambda : lam_c + in.lambda_i;
+    const double lam = !induced ? cfg.inflow.lambda : lam_c + li;
     in.theta0 = 3.0 * (2.0 * problem.CT_target / sa + 0.5 * lam) / (1.0 + 1.5 * mu * mu);
   }
+  if (induced_estimate) *induced_estimate = li;
   return in;
 }
 
@@ -84,7 +88,7 @@ void apply_parameters(const TrimUnknowns& u, const Eigen::Ref<const Eigen::Vecto
 
 void trim_residuals(const RotorModel& model, const TrimProblem& problem, const TrimUnknowns& u,
                     const RotorInputs& in, const TrimMeans& m, Eigen::Ref<Eigen::VectorXd> out) {
-  const bool flap = model.blade().dof_index("flap") >= 0;
+  const bool flap = model.dof_index("flap") >= 0;
   int row = 0;
   if (problem.wind_tunnel) {
     out(row++) = m.CT - problem.CT_target;
@@ -93,7 +97,7 @@ void trim_residuals(const RotorModel& model, const TrimProblem& problem, const T
       out(row++) = (flap ? m.beta1s : 0.0) - problem.beta1s_target;
     }
   }
-  if (u.momentum) out(row++) = in.lambda_i - model.inflow().momentum_lambda_i(m.CT);
+  if (u.momentum) out(row++) = in.lambda_i - model.momentum().momentum_lambda_i(m.CT);
 }
 
 }  // namespace rotorsweep::rotor

@@ -21,7 +21,7 @@ struct TrimMeans {
   double beta1s = 0.0;  ///< rad
 };
 
-/// Trim means from the azimuthal averages of the observed quantities of the reference blade
+/// Trim means from the azimuthal averages of the rotor's observed quantities
 /// (RotorModel::Observed: Fz, Mz, beta, beta cos psi, beta sin psi): CT = f <Fz>,
 /// CQ = -f <Mz> with f = coefficient_factor(), beta0 = <beta>, beta1c = 2 <beta cos psi>,
 /// beta1s = 2 <beta sin psi>. `averages` is laid out like Observed.
@@ -42,8 +42,11 @@ TrimUnknowns trim_unknowns(const RotorModel& model, const TrimProblem& problem);
 
 /// Starting inputs from `guess`: momentum inflow of the blade-element thrust and, for a
 /// wind-tunnel trim without a collective guess, the collective of uniform-inflow theory.
+/// `induced_estimate`, when non-null, receives the momentum estimate of the mean induced
+/// inflow (the starting value of inflow states).
 RotorInputs initial_inputs(const RotorModel& model, const TrimProblem& problem,
-                           const TrimUnknowns& u, const RotorInputs& guess);
+                           const TrimUnknowns& u, const RotorInputs& guess,
+                           double* induced_estimate = nullptr);
 
 /// p of `inputs`, and `inputs` with p applied.
 Eigen::VectorXd pack_parameters(const TrimUnknowns& u, const RotorInputs& inputs);

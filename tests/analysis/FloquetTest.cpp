@@ -245,7 +245,11 @@ TEST(Floquet, LabelsWeaklyCoupledFamilies) {
 TEST(Floquet, EmptyFamilyIsMode) {
   class FirstOrder : public TestSystem<FirstOrder> {
    public:
-    FirstOrder() { states_ = {StateInfo{"lambda", "", false, -1, 1.0}}; }
+    FirstOrder() {
+      StateInfo s;
+      s.name = "lambda";
+      states_ = {s};
+    }
     int rhs(double, const Eigen::VectorXd& x, Eigen::VectorXd& xd) override {
       xd[0] = -0.3 * x[0];
       return 0;

@@ -18,10 +18,17 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 inline StateInfo displacement(const std::string& name, const std::string& dof, double scale = 1.0) {
-  return StateInfo{name, dof, false, 0, scale};
+  StateInfo s;
+  s.name = name;
+  s.dof = dof;
+  s.blade = 0;
+  s.scale = scale;
+  return s;
 }
 inline StateInfo rate(const std::string& name, const std::string& dof, double scale = 1.0) {
-  return StateInfo{name + "_rate", dof, true, 0, scale};
+  StateInfo s = displacement(name + "_rate", dof, scale);
+  s.is_rate = true;
+  return s;
 }
 
 /// Shared boilerplate: states, period, clone through the copy constructor.

@@ -1,0 +1,64 @@
+#pragma once
+/// \file InflowModel.hpp
+/// The inflow family: one alternative per model, all with the same members.
+///
+///   int num_states() const                      states shared by all blades (0: algebraic)
+///   StateInfo state_info(int i) const           name, family "inflow", unit, scale
+///   double lambda(r, psi, lambda_i, s) const    inflow ratio at radius r, blade azimuth psi
+///   void derivative(forcing, s, sdot) const     s' from the rotor's instantaneous loads
+///   bool trims_momentum() const                 lambda_i is a trim unknown (algebraic models)
+///
+/// lambda_i is the mean induced inflow input the trim sets for algebraic models; s points to
+/// the model's states in the rotor's state vector. The right-hand side is two-pass: every
+/// simulated blade's loads first (they give the InflowForcing), then the inflow's derivative.
+
+#include <variant>
+
+#include "engine/inflow/AlgebraicInflow.hpp"
+#include "engine/inflow/LaggedMomentumInflow.hpp"
+
+namespace rotorsweep::inflow {
+
+/// Constant, uniform and linear inflow seen through the family's members (no states).
+class AlgebraicInflowModel {
+ public:
+  explicit AlgebraicInflowModel(const AlgebraicInflow& a) : a_(a) {}
+  int num_states() const { return 0; }
+  StateInfo state_info(int /*i*/) const { return {}; }
+  double lambda(double r, double psi, double lambda_i, const double* /*s*/) const {
+    return a_.lambda(r, psi, lambda_i);
+  }
+  void derivative(const InflowForcing&, const double*, double*) const {}
+  bool trims_momentum() const { return a_.uses_momentum(); }
+  const AlgebraicInflow& base() const { return a_; }
+
+ private:
+  AlgebraicInflow a_;
+};
+
+/// The lagged momentum model through the family's members.
+class LaggedMomentumModel {
+ public:
+  explicit LaggedMomentumModel(const LaggedMomentumInflow& l) : l_(l) {}
+  int num_states() const { return 1; }
+  StateInfo state_info(int i) const { return l_.state_info(i); }
+  double lambda(double r, double psi, double /*lambda_i*/, const double* s) const {
+    return l_.lambda(r, psi, s);
+  }
+  void derivative(const InflowForcing& F, const double* s, double* sdot) const {
+    l_.derivative(F, s, sdot);
+  }
+  bool trims_momentum() const { return false; }
+  const LaggedMomentumInflow& base() const { return l_; }
+
+ private:
+  LaggedMomentumInflow l_;
+};
+
+using InflowModel = std::variant<AlgebraicInflowModel, LaggedMomentumModel>;
+
+inline int inflow_states(const InflowModel& m) {
+  return std::visit([](const auto& i) { return i.num_states(); }, m);
+}
+
+}  // namespace rotorsweep::inflow

@@ -1,0 +1,31 @@
+#pragma once
+/// \file RotorWorkspace.hpp
+/// Scratch of one thread's evaluations of a RotorModel (Pinocchio's Data beside its Model):
+/// sized once by RotorModel::workspace(), reused by every call, never shared between threads.
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "engine/aero/SectionLoads.hpp"
+#include "engine/inflow/InflowForcing.hpp"
+#include "engine/structure/BladeKinematics.hpp"
+
+namespace rotorsweep::rotor {
+
+/// What one blade's pass of the right-hand side gives beyond its own derivatives.
+struct BladeContribution {
+  double Fz = 0.0;  ///< aerodynamic force along the shaft, over I_beta Omega^2 / R
+  double Mz = 0.0;  ///< aerodynamic moment about the shaft, over I_beta Omega^2
+  double beta = 0.0, beta_cos = 0.0, beta_sin = 0.0;  ///< flap angle and its products, rad
+  inflow::InflowForcing forcing;                      ///< this blade's share (per-blade mean)
+};
+
+struct RotorWorkspace {
+  std::vector<aero::SectionLoads> loads;        ///< per station, last blade evaluated
+  std::vector<structure::PointKinematics> kin;  ///< per station, last blade evaluated
+  std::vector<BladeContribution> blades;        ///< per simulated blade
+  Eigen::VectorXd f0, fp, fm, xp, xm;           ///< structured-Jacobian scratch (n)
+  std::vector<BladeContribution> blades_p, blades_m;
+};
+
+}  // namespace rotorsweep::rotor
