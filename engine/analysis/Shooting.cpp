@@ -1,0 +1,198 @@
+// Shooting with parameters and output quadratures (PeriodicSolver.hpp).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/analysis/PeriodicSolver.hpp"
+#include "engine/core/BoundSystem.hpp"
+#include "engine/core/SpecError.hpp"
+
+namespace rotorsweep {
+
+namespace {
+
+/// max_i |v_i| / s_i.
+double scaled_max(const Eigen::VectorXd& v, const Eigen::VectorXd& s) {
+  return v.size() == 0 ? 0.0 : (v.array().abs() / s.array()).maxCoeff();
+}
+
+/// The shooting residual G(u) = [x(T) - x0; g(q(T) / T, p)] of u = [x0; p].
+class ShootingMap {
+ public:
+  ShootingMap(ParametricSystem& sys, const Eigen::VectorXd& p, const PeriodicSolverOptions& opt)
+      : sys_(sys), aug_(sys, p, opt.period), integ_(aug_, opt.integ), T_(opt.period) {
+    n_ = sys.size();
+    m_ = sys.num_parameters();
+    k_ = sys.num_outputs();
+    xq0_.resize(n_ + k_);
+  }
+  /// G at u; the output means into ybar. False when the integration fails or G is not finite.
+  bool operator()(const Eigen::VectorXd& u, Eigen::VectorXd& G, Eigen::VectorXd& ybar) {
+    aug_.set_parameters(u.tail(m_));
+    xq0_.head(n_) = u.head(n_);
+    xq0_.tail(k_).setZero();
+    try {
+      integ_.integrate(0.0, xq0_, T_, xq1_);
+    } catch (const PhysicsError&) {
+      return false;
+    }
+    G.resize(n_ + m_);
+    G.head(n_) = xq1_.head(n_) - u.head(n_);
+    ybar = xq1_.tail(k_) / T_;
+    if (m_ > 0) sys_.constraints(ybar, u.tail(m_), G.tail(m_));
+    return G.allFinite();
+  }
+
+ private:
+  ParametricSystem& sys_;
+  OutputQuadratureSystem aug_;
+  CvodeIntegrator integ_;
+  double T_;
+  int n_ = 0, m_ = 0, k_ = 0;
+  Eigen::VectorXd xq0_, xq1_;
+};
+
+}  // namespace
+
+PeriodicOrbit solve_shooting(ParametricSystem& sys, const Eigen::VectorXd& x_guess,
+                             const Eigen::VectorXd& p_guess, const PeriodicSolverOptions& opt) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const long rhs_start = sys.rhs_count();
+  if (!(opt.period > 0.0)) throw std::invalid_argument("shooting: period must be > 0");
+  if (opt.transient_periods < 0 || opt.max_iterations < 1 || !(opt.tolerance > 0.0))
+    throw std::invalid_argument("shooting: invalid options");
+  const int n = sys.size(), m = sys.num_parameters(), N = n + m;
+  auto exceeded = [&] { return opt.budget.exceeded(sys.rhs_count() - rhs_start); };
+  Eigen::VectorXd us(N), fs(N);
+  for (int i = 0; i < n; ++i) us(i) = fs(i) = sys.states()[i].scale;
+  for (int l = 0; l < m; ++l) {
+    us(n + l) = sys.parameter_scale(l);
+    fs(n + l) = 1.0;
+  }
+  const Eigen::VectorXd ss = us.head(n);
+  ShootingMap map(sys, p_guess, opt);
+
+  PeriodicOrbit sol;
+  sol.method = "shooting";
+  Summary& sum = sol.summary;
+  std::string stop, why;
+  std::ostringstream msg;
+  msg.precision(3);
+  Eigen::VectorXd u(N), G, ybar, un, Gn, yn, du;
+  u << x_guess, p_guess;
+  int transients = 0, jacobians = 0, it = 0;
+  double d = 0.0;
+  if (!map(u, G, ybar)) {
+    stop = "failed";
+    why = "the integration from the guess failed";
+  } else {
+    // Transient periods, each kept only if it lowered the periodicity defect (growing
+    // transients of an unstable orbit would only carry the start away from it).
+    double defect = scaled_max(G.head(n), ss);
+    for (; transients < opt.transient_periods && !exceeded(); ++transients) {
+      un = u;
+      un.head(n) += G.head(n);  // x(T)
+      if (!map(un, Gn, yn)) break;
+      const double dn = scaled_max(Gn.head(n), ss);
+      if (!(dn < defect)) break;
+      u = un;
+      G = Gn;
+      ybar = yn;
+      defect = dn;
+    }
+    d = scaled_max(G, fs);
+  }
+
+  // Forward-difference steps: above the integration noise (sqrt(10 rtol)).
+  const double fd = std::max(opt.fd_eps, std::sqrt(10.0 * opt.integ.rtol));
+  Eigen::MatrixXd J(N, N);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu;
+  bool have = false, fresh = false;
+  while (stop.empty() && d > opt.tolerance) {
+    if (exceeded()) {
+      stop = "budget";
+      break;
+    }
+    if (it >= opt.max_iterations) {
+      stop = "max_iterations";
+      break;
+    }
+    if (!have) {
+      for (int j = 0; j < N && stop.empty(); ++j) {
+        if (exceeded()) {
+          stop = "budget";
+          break;
+        }
+        const double h = fd * us(j);
+        un = u;
+        un(j) += h;
+        if (!map(un, Gn, yn)) {
+          stop = "failed";
+          why = "an integration of the Jacobian failed";
+          break;
+        }
+        J.col(j) = (Gn - G) / h;
+      }
+      if (!stop.empty()) break;
+      lu.compute(J);
+      ++jacobians;
+      have = fresh = true;
+    }
+    du = -lu.solve(G);
+    ++it;
+    bool accepted = false;
+    double dn = d;
+    if (du.allFinite()) {
+      double lambda = 1.0;
+      for (int halving = 0; halving <= 8 && !accepted; ++halving, lambda *= 0.5) {
+        if (exceeded()) break;
+        un = u + lambda * du;
+        if (!map(un, Gn, yn)) continue;  // left the integrable region: shorten the step
+        dn = scaled_max(Gn, fs);
+        accepted = std::isfinite(dn) && dn < d;
+      }
+    }
+    if (!accepted) {
+      if (exceeded()) {
+        stop = "budget";
+        break;
+      }
+      if (fresh) {
+        stop = "diverged";
+        why = "no decrease of the residual even with a fresh Jacobian";
+        break;
+      }
+      have = false;  // a stale Jacobian: recompute it and try again
+      continue;
+    }
+    const double rate = dn / d;
+    u = un;
+    G = Gn;
+    ybar = yn;
+    d = dn;
+    if (rate > 0.25) have = false;
+    fresh = false;
+  }
+
+  sol.converged = stop.empty() && d <= opt.tolerance;
+  sol.x0 = u.head(n);
+  sol.p = u.tail(m);
+  sol.ybar = ybar;
+  sol.periodicity_defect = G.size() == N ? scaled_max(G.head(n), ss) : 0.0;
+  sum.iterations = it;
+  sum.residual_norm = d;
+  sum.termination = sol.converged ? "ok" : stop;
+  msg << "shooting: " << transients << " transient periods kept, " << it << " Newton iterations, "
+      << jacobians << " Jacobians (" << N << " integrations each), scaled residual " << d
+      << " (tolerance " << opt.tolerance << ")";
+  if (stop == "budget") msg << "; the budget was exhausted";
+  if (!why.empty()) msg << "; " << why;
+  sum.message = msg.str();
+  sum.rhs_evaluations = sys.rhs_count() - rhs_start;
+  sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return sol;
+}
+
+}  // namespace rotorsweep
