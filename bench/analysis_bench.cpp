@@ -8,7 +8,8 @@
 
 #include "engine/analysis/Floquet.hpp"
 #include "engine/analysis/Monodromy.hpp"
-#include "engine/analysis/PeriodicResponse.hpp"
+#include "engine/analysis/PeriodicSolver.hpp"
+#include "tests/analysis/ParametricTestSystems.hpp"
 #include "tests/analysis/TestSystems.hpp"
 
 namespace {
@@ -52,9 +53,13 @@ BENCHMARK(BM_Monodromy)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealT
 
 void BM_PeriodicAndFloquet(benchmark::State& state) {
   RigidBlade6 sys(0.35);
+  rotorsweep::testing::AsParametric ps(sys);
+  rotorsweep::PeriodicSolverOptions opt;
+  opt.method = rotorsweep::PeriodicMethod::kShooting;
   long rhs = 0;
   for (auto _ : state) {
-    const auto sol = rotorsweep::solve_periodic(sys, Eigen::VectorXd::Zero(6));
+    const auto sol =
+        rotorsweep::solve_periodic_orbit(ps, Eigen::VectorXd::Zero(6), Eigen::VectorXd(0), opt);
     const auto r = rotorsweep::floquet(sys, sol.x0);
     rhs = sol.summary.rhs_evaluations + r.summary.rhs_evaluations;
     benchmark::DoNotOptimize(r.modes.data());

@@ -98,8 +98,11 @@ class OutputQuadratureSystem : public OdeSystem {
     n_ = sys_->size();
     k_ = sys_->num_outputs();
     info_ = sys_->states();
-    for (int i = 0; i < k_; ++i)
-      info_.push_back(StateInfo{"quadrature." + std::to_string(i), "", false, -1, qscale_});
+    for (int i = 0; i < k_; ++i) {
+      std::string name = "quadrature.";
+      name += std::to_string(i);  // (not "..." + ...: GCC 12 -Wrestrict false positive)
+      info_.push_back(StateInfo{name, "", false, -1, qscale_});
+    }
     x_.resize(n_);
     xdot_.resize(n_);
     y_.resize(k_);

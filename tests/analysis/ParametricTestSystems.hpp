@@ -85,9 +85,11 @@ class OscillatorChain : public ParametricSystem {
   explicit OscillatorChain(int oscillators, double a = 0.3, double b = 0.2, double e = 0.1)
       : N_(oscillators), a_(a), b_(b), e_(e) {
     for (int i = 0; i < N_; ++i) {
-      const std::string name = "q" + std::to_string(i);
+      std::string name = "q";
+      name += std::to_string(i);  // (not "q" + ...: GCC 12 -Wrestrict false positive)
       states_.push_back(StateInfo{name, "flap", false, -1, 1.0});
-      states_.push_back(StateInfo{name + "_rate", "flap", true, -1, 1.0});
+      name += "_rate";
+      states_.push_back(StateInfo{name, "flap", true, -1, 1.0});
       w_.push_back(1.3 + 1.5 * i / N_);
     }
   }
@@ -132,6 +134,35 @@ class OscillatorChain : public ParametricSystem {
   double z_ = 0.05, k_ = 0.2, f_ = 0.3, t0_ = 0.1, t1_ = -0.05;
   std::vector<double> w_;
   std::vector<StateInfo> states_;
+};
+
+}  // namespace rotorsweep::testing
+
+namespace rotorsweep::testing {
+
+/// An OdeSystem seen as a ParametricSystem without parameters or outputs (m = k = 0), so that
+/// the OdeSystems of TestSystems.hpp run through solve_periodic_orbit. Refers to `sys`.
+class AsParametric : public ParametricSystem {
+ public:
+  explicit AsParametric(OdeSystem& sys) : sys_(&sys) {}
+  int size() const override { return sys_->size(); }
+  int num_parameters() const override { return 0; }
+  int num_outputs() const override { return 0; }
+  const std::vector<StateInfo>& states() const override { return sys_->states(); }
+  int rhs(double psi, const Eigen::VectorXd& x, const Eigen::VectorXd&, Eigen::VectorXd& xdot,
+          Eigen::VectorXd*) override {
+    ++rhs_count_;
+    return sys_->rhs(psi, x, xdot);
+  }
+  void constraints(const Eigen::VectorXd&, const Eigen::VectorXd&,
+                   Eigen::Ref<Eigen::VectorXd>) const override {}
+  /// Shares the OdeSystem (tests are single-threaded).
+  std::unique_ptr<ParametricSystem> clone() const override {
+    return std::make_unique<AsParametric>(*sys_);
+  }
+
+ private:
+  OdeSystem* sys_;
 };
 
 }  // namespace rotorsweep::testing

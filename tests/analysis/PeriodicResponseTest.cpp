@@ -1,4 +1,5 @@
-// Periodic shooting, equilibrium, sampling and harmonics.
+// Periodic shooting and equilibrium (solve_periodic_orbit on OdeSystems without parameters),
+// sampling and harmonics.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -8,6 +9,8 @@
 #include "engine/analysis/Floquet.hpp"
 #include "engine/analysis/Harmonics.hpp"
 #include "engine/analysis/PeriodicResponse.hpp"
+#include "engine/analysis/PeriodicSolver.hpp"
+#include "tests/analysis/ParametricTestSystems.hpp"
 #include "tests/analysis/TestSystems.hpp"
 
 namespace rotorsweep {
@@ -15,17 +18,27 @@ namespace {
 
 using namespace rotorsweep::testing;
 
+PeriodicSolverOptions shooting(double period = kTwoPi) {
+  PeriodicSolverOptions o;
+  o.method = PeriodicMethod::kShooting;
+  o.period = period;
+  return o;
+}
+const Eigen::VectorXd kNone(0);
+
 // Forced damped linear oscillator: the periodic solution is known in closed form. The shooting
 // error is (I - M)^-1 times the period-map error (rtol 1e-10 on O(1) states, |Lambda| = 0.39):
 // a few 1e-10, tested at 1e-9.
 TEST(PeriodicResponse, ForcedLinearOscillatorMatchesClosedForm) {
   DampedOscillator sys(1.5, 0.1, kTwoPi, 0.3, 0.8, 0.5);
-  PeriodicOptions opt;
+  AsParametric ps(sys);
+  PeriodicSolverOptions opt = shooting();
+  opt.tolerance = 1e-9;
   opt.transient_periods = 0;  // start far from the orbit: Newton alone must get there
-  const PeriodicSolution sol = solve_periodic(sys, Eigen::Vector2d(3.0, -2.0), opt);
+  const PeriodicOrbit sol = solve_periodic_orbit(ps, Eigen::Vector2d(3.0, -2.0), kNone, opt);
   ASSERT_TRUE(sol.converged) << sol.summary.message;
   EXPECT_EQ(sol.summary.termination, "ok");
-  EXPECT_LE(sol.defect, opt.tolerance);
+  EXPECT_LE(sol.periodicity_defect, opt.tolerance);
   const Eigen::Vector2d exact = sys.periodic_solution(0.0);
   EXPECT_NEAR(sol.x0[0], exact[0], 1e-9);
   EXPECT_NEAR(sol.x0[1], exact[1], 1e-9);
@@ -54,11 +67,15 @@ TEST(PeriodicResponse, ForcedLinearOscillatorMatchesClosedForm) {
 // the orbit closes when integrated independently.
 TEST(PeriodicResponse, DuffingConverges) {
   Duffing sys(1.3, 0.05, 0.2, 0.5);
-  PeriodicOptions opt;
-  const PeriodicSolution sol = solve_periodic(sys, Eigen::Vector2d::Zero(), opt);
+  AsParametric ps(sys);
+  PeriodicSolverOptions opt = shooting();
+  opt.tolerance = 1e-9;
+  const PeriodicOrbit sol = solve_periodic_orbit(ps, Eigen::Vector2d::Zero(), kNone, opt);
   ASSERT_TRUE(sol.converged) << sol.summary.message;
-  EXPECT_LT(sol.defect, opt.tolerance);
-  EXPECT_LE(sol.summary.iterations, 8);
+  EXPECT_LT(sol.periodicity_defect, opt.tolerance);
+  // Chord steps (Jacobian kept while the defect falls >= 4x) count as iterations: 9 measured
+  // (the former solve_periodic renewed its monodromy more often and took 8).
+  EXPECT_LE(sol.summary.iterations, 12);
   Duffing copy(1.3, 0.05, 0.2, 0.5);
   CvodeIntegrator integ(copy);
   const Eigen::VectorXd xT = integ.integrate(0.0, sol.x0, kTwoPi);
@@ -69,14 +86,16 @@ TEST(PeriodicResponse, DuffingConverges) {
 // Hover (period 0): the equilibrium x = F0 / w^2 of a constant forced system, by Newton.
 TEST(PeriodicResponse, HoverEquilibriumOfConstantForcedSystem) {
   DampedOscillator sys(1.2, 0.2, /*period=*/0.0, /*c=*/0.7);
-  PeriodicOptions opt;
-  const PeriodicSolution sol = solve_periodic(sys, Eigen::Vector2d(1.0, 1.0), opt);
+  AsParametric ps(sys);
+  PeriodicSolverOptions opt = shooting(0.0);
+  opt.tolerance = 1e-9;
+  const PeriodicOrbit sol = solve_periodic_orbit(ps, Eigen::Vector2d(1.0, 1.0), kNone, opt);
   ASSERT_TRUE(sol.converged) << sol.summary.message;
   // Converged means |f| / scale <= 1e-9, so |x - x_eq| <= |A^-1| 1e-9 ~ 1e-9 (measured 8e-12:
   // one Newton step with the finite-difference Jacobian, whose roundoff is ~1e-10 relative).
   EXPECT_NEAR(sol.x0[0], 0.7 / 1.44, 1e-9);
   EXPECT_NEAR(sol.x0[1], 0.0, 1e-9);
-  EXPECT_LE(sol.defect, opt.tolerance);
+  EXPECT_LE(sol.periodicity_defect, opt.tolerance);
   EXPECT_LE(sol.summary.iterations, 3);
   // Sampling a constant-coefficient orbit at its equilibrium stays there.
   for (const auto& x : sample_periodic(sys, sol.x0, 8)) EXPECT_NEAR(x[0], 0.7 / 1.44, 1e-9);
@@ -84,11 +103,12 @@ TEST(PeriodicResponse, HoverEquilibriumOfConstantForcedSystem) {
 
 TEST(PeriodicResponse, ReportsNonConvergence) {
   Duffing sys(1.3, 0.05, 0.2, 0.5);
-  PeriodicOptions opt;
+  AsParametric ps(sys);
+  PeriodicSolverOptions opt = shooting();
   opt.transient_periods = 0;
   opt.max_iterations = 1;
   opt.tolerance = 1e-15;  // unattainable at rtol 1e-10
-  const PeriodicSolution sol = solve_periodic(sys, Eigen::Vector2d(1.0, 0.0), opt);
+  const PeriodicOrbit sol = solve_periodic_orbit(ps, Eigen::Vector2d(1.0, 0.0), kNone, opt);
   EXPECT_FALSE(sol.converged);
   EXPECT_NE(sol.summary.termination, "ok");
 }
@@ -115,10 +135,11 @@ TEST(Harmonics, ExactForTrigonometricPolynomials) {
 // release build); printed, not asserted, so sanitizer and debug builds do not fail on it.
 TEST(Performance, SixStateTrimAndFloquet) {
   RigidBlade6 sys(0.35);
-  PeriodicOptions popt;
+  AsParametric ps(sys);
+  const PeriodicSolverOptions popt = shooting();
   FloquetOptions fopt;
   const auto t0 = std::chrono::steady_clock::now();
-  const PeriodicSolution sol = solve_periodic(sys, Eigen::VectorXd::Zero(6), popt);
+  const PeriodicOrbit sol = solve_periodic_orbit(ps, Eigen::VectorXd::Zero(6), kNone, popt);
   const auto t1 = std::chrono::steady_clock::now();
   const FloquetResult r = floquet(sys, sol.x0, fopt);
   const auto t2 = std::chrono::steady_clock::now();
