@@ -101,7 +101,10 @@ class OutputQuadratureSystem : public OdeSystem {
     for (int i = 0; i < k_; ++i) {
       std::string name = "quadrature.";
       name += std::to_string(i);  // (not "..." + ...: GCC 12 -Wrestrict false positive)
-      info_.push_back(StateInfo{name, "", false, -1, qscale_});
+      StateInfo q;
+      q.name = name;
+      q.scale = qscale_;
+      info_.push_back(q);
     }
     x_.resize(n_);
     xdot_.resize(n_);

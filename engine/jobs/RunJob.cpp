@@ -16,9 +16,10 @@
 #include "engine/jobs/JobDefaults.hpp"
 #include "engine/jobs/JobSpec.hpp"
 #include "engine/jobs/SchemaValidator.hpp"
-#include "engine/rotor/BalanceTrim.hpp"
+#include "engine/analysis/PeriodicSolver.hpp"
 #include "engine/rotor/RotorOde.hpp"
 #include "engine/rotor/RotorTrim.hpp"
+#include "engine/rotor/TrimSystem.hpp"
 #include "rotorsweep/BuildInfo.hpp"
 
 namespace rotorsweep::jobs {
@@ -245,12 +246,12 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
     } else if (trim.method == "harmonic_balance") {
       // Floquet about the collocation orbit: Jacobians at its points, monodromy of their
       // trigonometric interpolant (no further integration of the model).
-      long evaluations = 0;
-      const auto A = rotor::orbit_jacobians(model, trim.inputs, trim.balance_states,
-                                            s.numerics.fd_eps, evaluations);
+      rotor::TrimSystem at_trim(shared_model, problem, trim.inputs);
+      const Eigen::VectorXd p = rotor::pack_parameters(at_trim.unknowns(), trim.inputs);
+      const auto A = orbit_jacobians(at_trim, p, trim.balance_states, s.numerics.fd_eps);
       const SampledMonodromy mono = sampled_monodromy_magnus_adaptive(A, s.numerics.rtol);
       r = floquet_from_monodromy(mono.matrix, mono.mean, model.states(), units::kTwoPi);
-      r.summary.rhs_evaluations = evaluations;
+      r.summary.rhs_evaluations = at_trim.rhs_count();
       r.summary.message += "; " + mono.summary.message;
     } else {
       FloquetOptions fo;

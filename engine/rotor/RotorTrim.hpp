@@ -1,16 +1,19 @@
 #pragma once
 /// \file RotorTrim.hpp
 /// Trim: the periodic steady state together with the controls and inflow that meet the
-/// targets, solved as one Newton problem (KINSOL).
+/// targets, solved as one Newton problem by the periodic solver of engine/analysis
+/// (PeriodicSolver.hpp) on the trim seen as a ParametricSystem (TrimSystem.hpp).
 ///
-/// Unknowns u = [x0; controls being trimmed; lambda_i (momentum inflow)], residuals
-///   periodicity  x(2 pi; x0, u) - x0 = 0      (hover, constant coefficients: f(x0) = 0)
-///   thrust       CT(u) - CT_target = 0         (wind_tunnel)
+/// Unknowns [orbit; controls being trimmed; lambda_i (algebraic momentum inflow)], equations
+///   periodicity  x(psi + 2 pi) = x(psi)        (hover, constant coefficients: f(x0) = 0)
+///   thrust       CT - CT_target = 0            (wind_tunnel)
 ///   flapping     beta1c - target, beta1s - target = 0  (wind_tunnel)
 ///   inflow       lambda_i - lambda_momentum(CT) = 0   (uniform / linear inflow)
-/// so the periodic response, the trim and the inflow converge together (no nested loops).
-/// In hover with zero flapping targets the cyclic is zero by symmetry and only
-/// (theta0, lambda_i) are trimmed, keeping constant coefficients.
+/// with CT and the flapping the azimuthal means of the rotor's outputs (mean over the
+/// simulated blades), so the periodic response, the trim and the inflow converge together (no
+/// nested loops). Inflow states (dynamic inflow) are part of the orbit instead of lambda_i. In
+/// hover with zero flapping targets the cyclic is zero by symmetry and only the collective
+/// (and lambda_i) are trimmed, keeping constant coefficients.
 
 #include <Eigen/Dense>
 #include <string>
@@ -29,8 +32,8 @@ struct TrimProblem {
   double beta1c_target = 0.0, beta1s_target = 0.0;  ///< rad
 };
 
-/// How the periodic orbit is found: harmonic balance (BalanceTrim.hpp; falls back on shooting
-/// when it does not converge) or Newton shooting on CVODE integrations over one revolution.
+/// How the periodic orbit is found: harmonic balance (falls back on shooting when it does not
+/// converge) or Newton shooting on CVODE integrations over one revolution.
 enum class PeriodicMethod { kHarmonicBalance, kShooting };
 
 struct TrimOptions {

@@ -1,7 +1,7 @@
 #pragma once
 /// \file TrimUnknowns.hpp
 /// What a trim solves for and the residuals beyond periodicity, shared by the shooting
-/// (RotorTrim.cpp) and harmonic-balance (BalanceTrim.cpp) solvers.
+/// and harmonic-balance solvers (through TrimSystem).
 
 #include <Eigen/Dense>
 #include <vector>

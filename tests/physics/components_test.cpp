@@ -26,7 +26,8 @@
 #include "engine/core/FiniteDifference.hpp"
 #include "engine/core/Units.hpp"
 #include "engine/jobs/JobSpec.hpp"
-#include "engine/rotor/BalanceTrim.hpp"
+#include "engine/analysis/PeriodicSolver.hpp"
+#include "engine/rotor/TrimSystem.hpp"
 #include "engine/rotor/RotorOde.hpp"
 #include "engine/rotor/RotorTrim.hpp"
 #include "tests/physics/JobFixture.hpp"
@@ -223,8 +224,8 @@ TEST(SectionStates, LaggedAngleOfAttackMatchesIndependentLinearSystem) {
   const rotor::TrimSolution tc = fixed_trim(*model, cyc);
   ASSERT_TRUE(tc.converged) << tc.summary.message;
   EXPECT_EQ(tc.method, "harmonic_balance");
-  long ev = 0;
-  const auto J = rotor::orbit_jacobians(*model, tc.inputs, tc.balance_states, 1e-5, ev);
+  rotor::TrimSystem at_trim(model, rotor::TrimProblem{}, tc.inputs);
+  const auto J = orbit_jacobians(at_trim, Eigen::VectorXd(0), tc.balance_states, 1e-5);
   const SampledMonodromy mono = sampled_monodromy_magnus_adaptive(J, 1e-10);
   const auto hb =
       exponents(floquet_from_monodromy(mono.matrix, mono.mean, model->states(), units::kTwoPi));
