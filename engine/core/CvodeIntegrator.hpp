@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/Budget.hpp"
 #include "engine/core/OdeSystem.hpp"
 
 namespace rotorsweep {
@@ -24,6 +25,23 @@ struct IntegratorOptions {
   std::string nonlinear_solver = "newton";
   long max_steps = 200000;  ///< maximum number of steps of one integrate call (all outputs)
   double max_step = 0.0;    ///< maximum step in psi (rad); 0 = no limit
+  /// Work limit checked in the right-hand-side callback, or null for none (not owned: it must
+  /// outlive the integrate calls). The right-hand-side count and the stop request are checked
+  /// at every evaluation, the clock every 64 evaluations and at the start of each call. When a
+  /// limit is reached the callback returns a fatal code and the integrate call throws
+  /// BudgetExceeded naming the limit. The count compared with Budget::max_rhs is
+  /// `budget_rhs_used` plus this integrator's evaluations since construction (rhs_evaluations()).
+  const Budget* budget = nullptr;
+  /// Right-hand sides already spent on `budget` elsewhere (by other integrators or solvers of
+  /// the same analysis) before this integrator's first evaluation.
+  long budget_rhs_used = 0;
+};
+
+/// One located event of a switching system (OdeSystem::num_events() > 0).
+struct IntegratorEvent {
+  double psi = 0.0;   ///< azimuth of the event (rad), where CVODE located g_index = 0
+  int index = 0;      ///< which event function, 0 .. num_events() - 1
+  int direction = 0;  ///< +1 g rose through zero, -1 it fell (in the direction of integration)
 };
 
 /// Integrates x' = f(psi, x) of one OdeSystem with CVODE. Owns its SunContext, state and
@@ -42,7 +60,24 @@ struct IntegratorOptions {
 /// derivative returned with code 0 as recoverable.
 ///
 /// On failure (CVODE flag < 0) the integrate calls throw PhysicsError naming CVODE's flag
-/// (e.g. "CV_TOO_MUCH_WORK"), the azimuth reached and CVODE's and the rhs's messages.
+/// (e.g. "CV_TOO_MUCH_WORK"), the azimuth reached and CVODE's and the rhs's messages; when the
+/// options' Budget ended the call, BudgetExceeded (a PhysicsError) naming the limit.
+///
+/// **Events.** For a system with num_events() > 0 the integrator enables CVODE's root finding
+/// (CVodeRootInit, with the system's event_direction() filters). At each located root it stops
+/// at the root's azimuth (CVODE's end of the bracketing interval, where g has its new sign, to
+/// within CVODE's root tolerance of about 100 unit roundoffs of |psi| + |h|), records one
+/// IntegratorEvent per triggered function, calls OdeSystem::on_event() (which may switch the
+/// mode and modify x), then, if x or the system's mode() changed, restarts CVODE there
+/// (CVodeReInit: a fresh first-order step, so no multistep history crosses the switch), and
+/// continues to the requested end or outputs. A monitoring event (nothing changed) does not
+/// restart: the steps, hence the bytes of the result, are those without the event. A restart
+/// costs accuracy (the order builds up again from 1: with rtol 1e-10 a few restarts add
+/// errors of order 1e-9 to the state) as well as right-hand sides. An event function already
+/// zero at the start of a call or restart is inactive until it moves away from zero (CVODE's
+/// rule), so a restart on the switching surface does not stop again. An event at an output
+/// azimuth (to a few ulps) is handled before the output is taken: the output is the state
+/// after the event. `max_steps` bounds the steps of the whole call over all restarts.
 class CvodeIntegrator {
  public:
   /// Throws std::invalid_argument for unknown `method` / `nonlinear_solver`, non-positive
@@ -70,8 +105,13 @@ class CvodeIntegrator {
   void integrate_sampled(double psi0, const Eigen::VectorXd& x0, const std::vector<double>& psi_out,
                          std::vector<Eigen::VectorXd>& x_out);
 
+  /// Events located by the last integrate call, in the order met (several at one azimuth are
+  /// in order of index); empty for a system without events. Cleared at the start of each call.
+  const std::vector<IntegratorEvent>& events_of_last_call() const;
+
   /// Right-hand-side evaluations made by CVODE through this integrator since construction
-  /// (including the difference-quotient Jacobian's), all calls together.
+  /// (including the difference-quotient Jacobian's), all calls together; a call refused by
+  /// the budget is not counted.
   long rhs_evaluations() const;
 
   /// Internal steps taken since construction, all calls together.

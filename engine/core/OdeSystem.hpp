@@ -43,6 +43,61 @@ class OdeSystem {
   /// An independent copy with its own workspace.
   virtual std::unique_ptr<OdeSystem> clone() const = 0;
 
+  /// \name Switching events (CVODE root finding)
+  /// A system with switching behaviour (a stall model that changes branch, a relay, an impact)
+  /// declares event functions g_i(psi, x); the integrator locates each azimuth where one changes
+  /// sign, stops there, calls on_event() and, when that changed the state or the mode, restarts
+  /// CVODE from the new state, so that no step straddles a discontinuity of the right-hand side.
+  ///
+  /// **Discrete mode.** The branch a switching system is on (e.g. attached or separated flow at
+  /// each station) is state that neither x nor the integrator holds: the system keeps it as a
+  /// small integer vector, exposed by mode() / set_mode(). on_event() changes it; rhs() and
+  /// events() read it. An integrate call leaves the system in the mode reached at its end, so
+  /// consecutive calls continue one trajectory. A caller that re-runs a trajectory (a shooting
+  /// iteration, a Jacobian column, a determinism check) saves mode() with the initial state
+  /// and calls set_mode() before each run: the same (psi0, x0, mode) then gives the same bytes.
+  /// clone() copies the mode with the rest of the system.
+  /// @{
+
+  /// Number of event functions (fixed for the lifetime of the instance); 0 (the default) for a
+  /// smooth system, which then never sees events() or on_event().
+  virtual int num_events() const { return 0; }
+
+  /// Which sign changes of event i stop the integration, in the direction of integration:
+  /// +1 rising only (g_i from negative to positive), -1 falling only, 0 both (the default).
+  /// A filtered crossing is not located at all (no stop, no restart).
+  virtual int event_direction(int /*i*/) const { return 0; }
+
+  /// Fills g (preallocated with num_events() entries) with the event functions at (psi, x)
+  /// under the current mode; units are the system's own (an event is g_i = 0). Returns 0 on
+  /// success, nonzero for a failure (the integrate call throws PhysicsError). Called from a C
+  /// callback: never throws (an exception is caught and reported as a failure).
+  virtual int events(double /*psi*/, const Eigen::VectorXd& /*x*/, Eigen::VectorXd& /*g*/) {
+    return 0;
+  }
+
+  /// Called at the azimuth psi (rad) of a located event, with x the state there. `triggered`
+  /// has num_events() entries: +1 where g_i rose through zero, -1 where it fell (in the
+  /// direction of integration), 0 for the others; several may be set at once. May change the
+  /// mode and modify x in place (e.g. an impact reverses a velocity); returns whether x was
+  /// changed. The integrator restarts CVODE from (psi, x) when x or mode() changed (a new mode
+  /// changes the right-hand side); when neither did (a monitoring event) it goes on with its
+  /// step history, as it would have without the event. Called outside CVODE: an exception
+  /// propagates to the caller of integrate.
+  virtual bool on_event(double /*psi*/, Eigen::VectorXd& /*x*/,
+                        const std::vector<int>& /*triggered*/) {
+    return false;
+  }
+
+  /// The discrete mode (empty, the default, for a system without one). Every discrete state
+  /// that rhs() or events() read must be in it: the integrator compares it before and after
+  /// on_event() to decide whether to restart.
+  virtual std::vector<int> mode() const { return {}; }
+
+  /// Sets the discrete mode to one returned by mode() (ignored by a system without one).
+  virtual void set_mode(const std::vector<int>& /*m*/) {}
+  /// @}
+
   /// Number of rhs() calls made on this instance since construction.
   long rhs_count() const { return rhs_count_; }
 

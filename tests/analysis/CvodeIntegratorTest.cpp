@@ -1,9 +1,15 @@
 // CvodeIntegrator and SunContext: accuracy, exact outputs, re-initialisation, failures.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <iostream>
+#include <limits>
+#include <thread>
 
+#include "engine/core/BudgetExceeded.hpp"
 #include "engine/core/CvodeIntegrator.hpp"
 #include "engine/core/SpecError.hpp"
 #include "engine/core/SunContext.hpp"
@@ -184,6 +190,111 @@ TEST(CvodeIntegrator, AbsoluteToleranceFollowsStateScale) {
   const Eigen::VectorXd x = integ.integrate(0.0, Eigen::Vector2d(scale, 0.0), 3.0 * kTwoPi);
   const Eigen::Vector2d exact = scale * free_response(1.3, 0.1, 3.0 * kTwoPi);
   EXPECT_NEAR(x[0] / scale, exact[0] / scale, 1e-8);
+}
+
+// Budgets. An integration that would not end for hours (1e12 rad at steps of at most 0.01)
+// must stop because of its budget: if the check failed the test would hang, never pass. No
+// assertion on speed: the tests check that it stops, and why.
+IntegratorOptions endless_options(const Budget* budget) {
+  IntegratorOptions opt;
+  opt.max_step = 0.01;
+  opt.max_steps = std::numeric_limits<long>::max() / 2;
+  opt.budget = budget;
+  return opt;
+}
+constexpr double kEndless = 1e12;
+
+TEST(CvodeIntegratorBudget, RhsLimitStopsAfterExactlyThatManyEvaluations) {
+  DampedOscillator sys(1.0, 0.01);
+  Budget budget;
+  budget.max_rhs = 1000;
+  CvodeIntegrator integ(sys, endless_options(&budget));
+  try {
+    integ.integrate(0.0, Eigen::Vector2d(1.0, 0.0), kEndless);
+    FAIL() << "no exception";
+  } catch (const BudgetExceeded& e) {
+    EXPECT_EQ(e.limit(), BudgetExceeded::Limit::rhs);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("budget exceeded (right-hand sides)"), std::string::npos) << what;
+    EXPECT_NE(what.find("max_rhs = 1000"), std::string::npos) << what;
+  }
+  EXPECT_EQ(sys.rhs_count(), 1000);  // the 1001st call is refused, not evaluated
+  EXPECT_EQ(integ.rhs_evaluations(), 1000);
+  // The budget is spent: the next call stops at once, without evaluating anything.
+  EXPECT_THROW(integ.integrate(0.0, Eigen::Vector2d(1.0, 0.0), 1.0), BudgetExceeded);
+  EXPECT_EQ(sys.rhs_count(), 1000);
+
+  // Right-hand sides spent elsewhere on the same budget count: 900 before, 100 left.
+  DampedOscillator sys2(1.0, 0.01);
+  IntegratorOptions opt = endless_options(&budget);
+  opt.budget_rhs_used = 900;
+  CvodeIntegrator second(sys2, opt);
+  EXPECT_THROW(second.integrate(0.0, Eigen::Vector2d(1.0, 0.0), kEndless), BudgetExceeded);
+  EXPECT_EQ(sys2.rhs_count(), 100);
+  // A BudgetExceeded is a PhysicsError: callers that only know PhysicsError still see a failure.
+  EXPECT_THROW(second.integrate(0.0, Eigen::Vector2d(1.0, 0.0), kEndless), PhysicsError);
+
+  // A budget large enough changes nothing: same bytes as without one.
+  DampedOscillator sys3(1.0, 0.01);
+  Budget ample;
+  ample.max_rhs = 1000000;
+  ample.max_wall_s = 3600.0;
+  IntegratorOptions with_budget;
+  with_budget.budget = &ample;
+  CvodeIntegrator with(sys3, with_budget);
+  CvodeIntegrator without(sys3);
+  EXPECT_TRUE(bit_equal(with.integrate(0.0, Eigen::Vector2d(1.0, 0.0), 10.0),
+                        without.integrate(0.0, Eigen::Vector2d(1.0, 0.0), 10.0)));
+}
+
+TEST(CvodeIntegratorBudget, StopFlagFromAnotherThreadStopsTheIntegration) {
+  DampedOscillator sys(1.0, 0.01);
+  std::atomic<bool> stop{false};
+  Budget budget;
+  budget.cancel = &stop;
+  CvodeIntegrator integ(sys, endless_options(&budget));
+  std::thread stopper([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    stop.store(true);
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    integ.integrate(0.0, Eigen::Vector2d(1.0, 0.0), kEndless);
+    ADD_FAILURE() << "no exception";
+  } catch (const BudgetExceeded& e) {
+    EXPECT_EQ(e.limit(), BudgetExceeded::Limit::stop_request);
+    EXPECT_NE(std::string(e.what()).find("(stop request)"), std::string::npos) << e.what();
+  }
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stopper.join();
+  std::cout << "stopped " << waited - 0.1 << " s after the flag, " << sys.rhs_count()
+            << " right-hand sides\n";
+
+  // With the flag set before the call nothing is evaluated; cleared, the integrator works again.
+  const long before = sys.rhs_count();
+  EXPECT_THROW(integ.integrate(0.0, Eigen::Vector2d(1.0, 0.0), 1.0), BudgetExceeded);
+  EXPECT_EQ(sys.rhs_count(), before);
+  stop.store(false);
+  const Eigen::VectorXd x = integ.integrate(0.0, Eigen::Vector2d(1.0, 0.0), 1.0);
+  EXPECT_NEAR(x[0], free_response(1.0, 0.01, 1.0)[0], 1e-9);
+}
+
+TEST(CvodeIntegratorBudget, WallTimeLimitStopsTheIntegration) {
+  DampedOscillator sys(1.0, 0.01);
+  Budget budget;
+  budget.max_wall_s = 0.2;
+  CvodeIntegrator integ(sys, endless_options(&budget));
+  try {
+    integ.integrate(0.0, Eigen::Vector2d(1.0, 0.0), kEndless);
+    FAIL() << "no exception";
+  } catch (const BudgetExceeded& e) {
+    EXPECT_EQ(e.limit(), BudgetExceeded::Limit::wall_time);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("(wall time)"), std::string::npos) << what;
+    EXPECT_NE(what.find("max_wall_s = 0.2"), std::string::npos) << what;
+  }
+  EXPECT_TRUE(budget.out_of_time());  // it stopped because the time was over, not before
 }
 
 }  // namespace
