@@ -31,6 +31,8 @@ struct IntegratorOptions {
   /// limit is reached the callback returns a fatal code and the integrate call throws
   /// BudgetExceeded naming the limit. The count compared with Budget::max_rhs is
   /// `budget_rhs_used` plus this integrator's evaluations since construction (rhs_evaluations()).
+  /// Integrators on several threads may share one Budget: they only read it (the stop flag is
+  /// atomic), each counting its own evaluations.
   const Budget* budget = nullptr;
   /// Right-hand sides already spent on `budget` elsewhere (by other integrators or solvers of
   /// the same analysis) before this integrator's first evaluation.
