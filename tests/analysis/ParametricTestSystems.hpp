@@ -33,6 +33,8 @@ class ForcedOscillator : public ParametricSystem {
   int num_parameters() const override { return con_ == Constraint::kNone ? 0 : 1; }
   int num_outputs() const override { return 2; }
   const std::vector<StateInfo>& states() const override { return states_; }
+  /// The parameter is a force per unit mass: the state scale times 1/rad^2.
+  double parameter_scale(int) const override { return states_[0].scale; }
   int rhs(double psi, const Eigen::VectorXd& x, const Eigen::VectorXd& p, Eigen::VectorXd& xdot,
           Eigen::VectorXd* y) override {
     ++rhs_count_;

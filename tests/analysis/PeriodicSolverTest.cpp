@@ -246,6 +246,31 @@ TEST(PeriodicSolver, KrylovBalanceOnHundredStates) {
   EXPECT_LE(r.truncation, 1e-10);
 }
 
+// Consistency (scale invariance): the same problem in micro-units (states, forcing, target and
+// parameter all times 1e-6, StateInfo::scale and parameter_scale 1e-6) takes the same scaled
+// iterates, so every method returns the unit-scale answer times 1e-6 (to 1e-9 relative: the
+// Newton tolerance). A solver with absolute tolerances would stop at once there.
+TEST(PeriodicSolver, ScaledTolerancesMakeUnitsIrrelevant) {
+  const double s = 1e-6;
+  ForcedOscillator unit(1.4, 0.15, 0.0, 0.6, 0.4, Con::kMean, 0.25);
+  ForcedOscillator micro(1.4, 0.15, 0.0, 0.6 * s, 0.4 * s, Con::kMean, 0.25 * s, 0.0, s);
+  for (int method = 0; method < 3; ++method) {
+    PeriodicSolverOptions o;
+    if (method < 2)
+      o = balance_options(method == 0 ? BalanceLinearSolver::kDense : BalanceLinearSolver::kKrylov);
+    else
+      o.method = PeriodicMethod::kShooting;
+    const PeriodicOrbit a =
+        solve_periodic_orbit(unit, Eigen::Vector2d::Zero(), Eigen::VectorXd::Constant(1, 0.3), o);
+    const PeriodicOrbit b = solve_periodic_orbit(micro, Eigen::Vector2d::Zero(),
+                                                 Eigen::VectorXd::Constant(1, 0.3 * s), o);
+    ASSERT_TRUE(a.converged && b.converged) << method << ": " << b.summary.message;
+    EXPECT_NEAR(b.p[0] / s, a.p[0], 1e-9) << method;
+    EXPECT_NEAR(b.x0[0] / s, a.x0[0], 1e-9) << method;
+    EXPECT_NEAR(b.x0[1] / s, a.x0[1], 1e-9) << method;
+  }
+}
+
 // The budget ends every method with termination "budget" (max_rhs below one Jacobian).
 TEST(PeriodicSolver, BudgetEndsTheSolve) {
   ForcedOscillator sys(1.4, 0.15, 0.0, 0.6, 0.4, Con::kMean, 0.25);
@@ -312,7 +337,9 @@ TEST(PeriodicSolver, OutputQuadraturesGiveTheMeans) {
   OutputQuadratureSystem aug(sys, p, kTwoPi);
   ASSERT_EQ(aug.size(), 4);
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(4);
-  x0.head(2) = sys.periodic_solution(0.0, 0.5);
+  const Eigen::Vector2d e0 = sys.periodic_solution(0.0, 0.5);
+  x0[0] = e0[0];
+  x0[1] = e0[1];
   CvodeIntegrator integ(aug);
   const Eigen::VectorXd xT = integ.integrate(0.0, x0, kTwoPi);
   const double a1 = sys.amplitude(0.6, 1.0), a2 = sys.amplitude(0.4, 2.0);
