@@ -17,7 +17,10 @@ struct AeroOptions {
   bool apparent_mass = false;  ///< noncirculatory loads of thin-airfoil theory (C(k) = 1)
   bool reverse_flow = true;    ///< physical loads where U_T < 0; false: forward-flow formulas
   bool small_angle = false;    ///< small inflow and pitch angles, kinematics to first order
-  int stations = 12;           ///< Gauss points along the lifting span
+  /// Angle of attack at the three-quarter chord (Greenberg's pitch-rate lift, C(k) = 1);
+  /// false: at the feathering axis (U_P alone, the textbook strip theory)
+  bool pitch_rate_lift = true;
+  int stations = 12;  ///< Gauss points along the lifting span
 };
 
 }  // namespace rotorsweep::aero

@@ -36,6 +36,9 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
   const double y_ac = airfoil_.ac_offset * c;         // a.c. ahead of the axis
   const double y_mid = y_ac - 0.25 * c;               // mid-chord ahead of the axis
   const double d34 = (0.5 - airfoil_.ac_offset) * c;  // 3/4 chord behind the axis
+  // Where the circulatory angle of attack is taken, behind the axis: the (geometric) 3/4
+  // chord, or the axis itself without pitch-rate lift.
+  const double d_alpha = options_.pitch_rate_lift ? d34 : 0.0;
   const Eigen::Vector3d w = air - k.v - Eigen::Vector3d::UnitZ().cross(k.p);
 
   Eigen::Matrix3d frame;
@@ -45,7 +48,7 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
     const Eigen::Vector3d ws = frame.transpose() * w;
     ut = -ws.y();
     up = -ws.z();
-    up34 = up - k.pitch_rate * d34;
+    up34 = up - k.pitch_rate * d_alpha;
     const double sg = ut >= 0.0 ? 1.0 : -1.0;
     const double f = options_.reverse_flow ? 1.0 : sg;
     const double speed = std::sqrt(ut * ut + up * up);  // |U| ~ 1: no overflow to guard
@@ -60,7 +63,7 @@ SectionLoads QuasiSteady::loads(const structure::PointKinematics& k, const Eigen
     frame = k.frame;
     ut = -frame.col(1).dot(w);
     up = -frame.col(2).dot(w);
-    up34 = up - k.pitch_rate * d34;
+    up34 = up - k.pitch_rate * d_alpha;
     const double sg = ut >= 0.0 ? 1.0 : -1.0;
     const double f = options_.reverse_flow ? sg : 1.0;
     const double th = k.pitch;

@@ -2,8 +2,10 @@
 /// \file QuasiSteady.hpp
 /// Quasi-steady strip theory: thin-airfoil circulatory lift with C(k) = 1 (the angle of
 /// attack taken at the three-quarter chord, so the pitch-rate term of Greenberg's theory is
-/// kept), linear lift, constant profile drag and moment, optional noncirculatory (apparent
-/// mass) loads of thin-airfoil theory. No aerodynamic states.
+/// kept: U_P34 = U_P - theta' d34, d34 the 3/4-chord distance behind the feathering axis;
+/// with pitch_rate_lift = false U_P34 = U_P, the angle at the feathering axis of the textbook
+/// strip theory), linear lift, constant profile drag and moment, optional noncirculatory
+/// (apparent mass) loads of thin-airfoil theory. No aerodynamic states.
 ///
 /// Velocities are those of the air relative to the section, resolved in the section frame
 /// (exact) or in the flap-lag frame with small angles:
@@ -15,7 +17,11 @@
 /// 90 deg (where the linear model has no meaning), so the loads stay continuous where the flow
 /// reverses (lift_angle() in the source).
 /// reverse_flow = false continues the forward-flow formulas into the reverse-flow region
-/// (as the textbook flap equation does); true gives the physical loads there.
+/// (as the textbook flap equation does); true gives the physical forces there (the mirrored
+/// thin airfoil: flow from the trailing edge). Not modelled in reverse flow: thin-airfoil
+/// theory puts that lift at the geometric three-quarter chord and takes its pitch-rate angle
+/// at the geometric quarter chord; here both stay at their forward-flow points (moment
+/// y_ac F_normal, angle at the geometric three-quarter chord).
 /// Apparent mass (Theodorsen's noncirculatory terms): normal force
 ///   L_nc = m_a (U_T q - a_mid), moment M_nc = -m_a (y_mid a_mid + b^2/8 q' + U_T d34 q),
 /// m_a = pi rho b^2, with the mid-chord normal acceleration taken in the rotating frame.

@@ -19,7 +19,8 @@ nlohmann::json make_defaults() {
       "airfoil": {"lift_slope": 6.283185307179586, "cd0": 0.01, "cm0": 0}
     },
     "aero": {"model": "quasi_steady", "apparent_mass": false, "reverse_flow": true,
-             "small_angle": false, "compressibility": false, "stations": 12},
+             "small_angle": false, "pitch_rate_lift": true, "compressibility": false,
+             "stations": 12},
     "inflow": {"model": "uniform", "linear_model": "drees", "constant_L": false},
     "condition": {"advance_ratio": 0, "shaft_angle_deg": 0, "tip_mach": 0},
     "trim": {"type": "fixed_controls",

@@ -167,6 +167,7 @@ JobSpec parse_job_spec(const json& raw) {
   s.aero.apparent_mass = r.boolean("/aero/apparent_mass");
   s.aero.reverse_flow = r.boolean("/aero/reverse_flow");
   s.aero.small_angle = r.boolean("/aero/small_angle");
+  s.aero.pitch_rate_lift = r.boolean("/aero/pitch_rate_lift");
   if (r.boolean("/aero/compressibility")) not_yet("/aero/compressibility", "compressibility");
   s.aero.stations = r.integer("/aero/stations", 2, 64);
   b.small_angle = s.aero.small_angle;

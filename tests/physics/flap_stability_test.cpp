@@ -6,9 +6,11 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "tests/physics/JobFixture.hpp"
+#include "tests/physics/TextbookFlap.hpp"
 
 namespace rotorsweep::test {
 namespace {
@@ -16,8 +18,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Hover: s = -gamma/16 +- i sqrt(p^2 - (gamma/16)^2) exactly; the eigen-analysis of the
-// linear constant-coefficient system reproduces it to roundoff, the Floquet analysis to the
-// integration tolerance (rtol 1e-10), so 1e-6 (the bound) is conservative for both.
+// linear constant-coefficient system reproduces it to roundoff (1e-12), the Floquet analysis
+// to its documented accuracy (Magnus product of the harmonic-balance Jacobians, 1e-10 in
+// sigma; measured up to 1.7e-10 here), hence 1e-12 and 1e-9.
 TEST(HoverFlap, ExponentsMatchClosedFormBothMethods) {
   for (double p : {1.0, 1.15}) {
     for (double gamma : {6.0, 8.0}) {
@@ -28,9 +31,10 @@ TEST(HoverFlap, ExponentsMatchClosedFormBothMethods) {
         spec["numerics"]["stability_method"] = method;
         const auto r = run_ok(spec);
         const auto m = mode(r, "flap1");
-        EXPECT_NEAR(m.at("sigma").get<double>(), sigma, 1e-6) << method << " p=" << p;
+        const double tol = std::string(method) == "eigen" ? 1e-12 : 1e-9;
+        EXPECT_NEAR(m.at("sigma").get<double>(), sigma, tol) << method << " p=" << p;
         // The physical frequency (> 1/2 rev for p = 1.15), not the principal value.
-        EXPECT_NEAR(m.at("frequency_per_rev").get<double>(), omega, 1e-6)
+        EXPECT_NEAR(m.at("frequency_per_rev").get<double>(), omega, tol)
             << method << " p=" << p << " gamma=" << gamma;
         EXPECT_EQ(r.at("damping").at("method"), method);
       }
@@ -73,8 +77,9 @@ std::array<std::complex<double>, 2> textbook_multipliers(double g, double p, dou
 
 // Forward flight: the engine's Floquet exponents match the independent integration for mu
 // from 0 to 1.6, through the onset of the flap instability (gamma = 6: between mu = 1.2 and
-// 1.4). RK4 with 20000 steps/rev has a global error ~ (h^4) ~ 1e-13, the engine's CVODE
-// rtol 1e-10, so 1e-5 (the bound) on sigma leaves a wide margin.
+// 1.4). RK4 with 20000 steps/rev has a global error ~ (h^4) ~ 1e-13; the engine's Floquet
+// exponents are accurate to ~1e-10 (measured up to 3e-11 here), so 1e-9 on sigma and on the
+// frequency.
 TEST(ForwardFlightFlap, FloquetMatchesIndependentIntegration) {
   const double gamma = 6.0, p = 1.0;
   bool saw_stable = false, saw_unstable = false;
@@ -102,14 +107,14 @@ TEST(ForwardFlightFlap, FloquetMatchesIndependentIntegration) {
     std::sort(engine.begin(), engine.end());
     std::sort(reference.begin(), reference.end());
     ASSERT_EQ(engine.size(), 2u) << r.at("damping").dump();
-    for (int i = 0; i < 2; ++i) EXPECT_NEAR(engine[i], reference[i], 1e-5) << "mu=" << mu;
+    for (int i = 0; i < 2; ++i) EXPECT_NEAR(engine[i], reference[i], 1e-9) << "mu=" << mu;
     // Frequencies: the engine's (resolved) frequency agrees with arg(Lambda)/2pi modulo 1/2.
     if (std::abs(lam[0].imag()) > 1e-9) {
       const double f_ref = std::abs(std::arg(lam[0])) / (2 * kPi);
       const double f_eng = r.at("damping").at("modes")[0].at("frequency_per_rev").get<double>();
       const double d = std::remainder(f_eng - f_ref, 1.0);
       const double d2 = std::remainder(f_eng + f_ref, 1.0);
-      EXPECT_LT(std::min(std::abs(d), std::abs(d2)), 1e-5) << "mu=" << mu;
+      EXPECT_LT(std::min(std::abs(d), std::abs(d2)), 1e-9) << "mu=" << mu;
     }
     const double max_sigma = std::max(reference[0], reference[1]);
     (max_sigma > 0 ? saw_unstable : saw_stable) = true;
@@ -117,6 +122,52 @@ TEST(ForwardFlightFlap, FloquetMatchesIndependentIntegration) {
   }
   EXPECT_TRUE(saw_stable);
   EXPECT_TRUE(saw_unstable) << "the sweep must include the onset of the instability";
+}
+
+// Forced response in forward flight with collective and cyclic pitch against Johnson's flap
+// equation with its pitch and inflow forcing (TextbookFlap.hpp, integrated independently).
+// The textbook strip theory takes the angle of attack at the feathering axis, so the job
+// turns the three-quarter-chord pitch-rate lift off (`aero.pitch_rate_lift: false`); with it
+// on, the cyclic pitch rate adds (gamma/2) theta' d34 int r U_T dr to the forcing and the
+// response differs by ~1e-4 rad, which the second half shows. The engine's periodic solution
+// is a harmonic balance whose dropped harmonics are below its truncation tolerance (1e-7 rad)
+// and the RK4 reference is good to 1e-12, so 5e-7 rad (3e-5 deg) bounds the difference.
+TEST(ForwardFlightFlap, CyclicPitchResponseIsJohnsonsFlapEquation) {
+  constexpr double kDeg = kPi / 180.0;
+  for (double mu : {0.15, 0.35}) {
+    TextbookFlapCase k;
+    k.gamma = 6.0;
+    k.p = 1.08;
+    k.mu = mu;
+    k.theta0 = 7.0 * kDeg;
+    k.theta1c = 1.5 * kDeg;
+    k.theta1s = -4.0 * kDeg;
+    k.lambda_u = 0.03;  // the fixture's constant inflow
+    const TextbookFlapSolution ref = solve_textbook_flap(k);
+    auto spec = textbook_flap_job(k.gamma, k.p, mu);
+    spec["analysis"] = "response";
+    spec["trim"]["controls_deg"] = {{"theta0", 7.0}, {"theta1c", 1.5}, {"theta1s", -4.0}};
+    spec["aero"]["pitch_rate_lift"] = false;
+    const auto r = run_ok(spec);
+    const auto& h = r.at("response").at("harmonics").at("flap_deg");
+    const double tol = 5e-7 / kDeg;
+    EXPECT_NEAR(h.at("mean").get<double>(), ref.mean / kDeg, tol) << "mu=" << mu;
+    for (int n = 1; n <= 4; ++n) {
+      EXPECT_NEAR(h.at("cos")[n - 1].get<double>(), ref.cos[n - 1] / kDeg, tol) << n;
+      EXPECT_NEAR(h.at("sin")[n - 1].get<double>(), ref.sin[n - 1] / kDeg, tol) << n;
+    }
+    // Thrust of the same strip theory: CT = sigma a <int F_z dr>.
+    EXPECT_NEAR(r.at("trim").at("CT").get<double>(), 0.07 * 2 * kPi * ref.CT_over_sigma_a, 1e-9)
+        << "mu=" << mu;
+
+    // The default (pitch-rate lift on) is a different model: its 1/rev flapping moves.
+    spec["aero"]["pitch_rate_lift"] = true;
+    const auto with = run_ok(spec);
+    const auto& g = with.at("response").at("harmonics").at("flap_deg");
+    const double d = std::hypot(g.at("cos")[0].get<double>() - ref.cos[0] / kDeg,
+                                g.at("sin")[0].get<double>() - ref.sin[0] / kDeg);
+    EXPECT_GT(d, 100 * tol) << "pitch-rate lift has no effect at mu=" << mu;
+  }
 }
 
 // In hover the flap-lag-torsion blade has constant coefficients: the eigenvalues of the
