@@ -23,6 +23,7 @@ FloquetResult constant_coefficient_modes(OdeSystem& sys, const Eigen::VectorXd& 
     throw PhysicsError("constant_coefficient_modes: eigen-decomposition did not converge");
   const Eigen::VectorXcd s = es.eigenvalues();
   const Eigen::MatrixXcd V = es.eigenvectors();
+  const Eigen::MatrixXcd Wl = left_eigenvectors(V);
 
   FloquetResult out;
   const Eigen::MatrixXd twopiA = kTwoPi * A;
@@ -30,9 +31,10 @@ FloquetResult constant_coefficient_modes(OdeSystem& sys, const Eigen::VectorXd& 
   out.determinant = std::exp(twopiA.trace());
   for (int j = 0; j < n; ++j) {
     if (s[j].imag() < 0.0) continue;  // conjugate partner
-    out.modes.push_back(make_mode(s[j], std::exp(kTwoPi * s[j]), V.col(j), sys.states()));
+    out.modes.push_back(make_mode(s[j], std::exp(kTwoPi * s[j]), V.col(j), Wl.col(j), sys.states(),
+                                  s[j].imag() > 0.0));
   }
-  label_modes(out.modes);
+  label_modes(out.modes, sys.states());
   out.summary.termination = "ok";
   out.summary.rhs_evaluations = 2L * n;
   std::ostringstream msg;

@@ -73,6 +73,7 @@ FloquetResult floquet_from_monodromy(const Eigen::MatrixXd& monodromy, const Eig
     throw PhysicsError("floquet: eigen-decomposition did not converge");
   const Eigen::VectorXcd lam = esM.eigenvalues();
   const Eigen::MatrixXcd V = esM.eigenvectors();
+  const Eigen::MatrixXcd Wl = left_eigenvectors(V);
   const Eigen::VectorXcd mu = esA.eigenvalues();
   const Eigen::MatrixXcd U = esA.eigenvectors();
 
@@ -93,16 +94,17 @@ FloquetResult floquet_from_monodromy(const Eigen::MatrixXd& monodromy, const Eig
         target = -mu[match[partner]].imag();
       const double omega = nearest_branch(std::arg(L), target, T);
       if (omega > 0.0)
-        out.modes.push_back(make_mode({sigma, omega}, L, V.col(j), states));
+        out.modes.push_back(make_mode({sigma, omega}, L, V.col(j), Wl.col(j), states, true));
       else
-        out.modes.push_back(make_mode({sigma, -omega}, std::conj(L), V.col(j).conjugate(), states));
+        out.modes.push_back(make_mode({sigma, -omega}, std::conj(L), V.col(j).conjugate(),
+                                      Wl.col(j).conjugate(), states, true));
     } else {
       const double theta = L.real() > 0.0 ? 0.0 : std::numbers::pi;
       const double omega = std::abs(nearest_branch(theta, std::abs(mu[match[j]].imag()), T));
-      out.modes.push_back(make_mode({sigma, omega}, L, V.col(j), states));
+      out.modes.push_back(make_mode({sigma, omega}, L, V.col(j), Wl.col(j), states, false));
     }
   }
-  label_modes(out.modes);
+  label_modes(out.modes, states);
 
   const double liouville = std::abs(std::log(std::abs(out.determinant)) - T * Abar.trace());
   out.summary.termination = "ok";

@@ -19,8 +19,11 @@ struct StabilityMode {
   double sigma = 0.0;               ///< real part of s, 1/rev (< 0: stable)
   double frequency_per_rev = 0.0;   ///< imaginary part of s, /rev, ambiguity resolved (>= 0)
   double damping_ratio = 0.0;       ///< -sigma / sqrt(sigma^2 + omega^2) (0 when s = 0)
-  std::map<std::string, double> participation;  ///< displacement family -> share, sums to 1
+  /// Participation factors |w_i v_i| (left times right eigenvector) summed by family
+  /// (StateInfo::dof), shares summing to 1; independent of how the states are scaled
+  std::map<std::string, double> participation;
   Eigen::VectorXcd eigenvector;  ///< unit 2-norm; largest scaled component real positive
+  bool pair = false;             ///< stands for a complex-conjugate pair of eigenvalues
 };
 
 }  // namespace rotorsweep
