@@ -254,9 +254,8 @@ TEST(CliValidate, ValidJobPrintsOk) {
 
 TEST(CliValidate, EveryExampleJobIsValid) {
   const std::vector<fs::path> examples = example_jobs();
-  if (examples.empty()) {
-    GTEST_SKIP() << "no studies/examples/*.job.json yet: nothing was validated";
-  }
+  // The examples are part of the repository: none found is a failure, not a skip.
+  ASSERT_FALSE(examples.empty()) << "no studies/examples/*.job.json: nothing was validated";
   for (const fs::path& file : examples) {
     SCOPED_TRACE(file.filename().string());
     ScratchDir scratch;
@@ -268,9 +267,7 @@ TEST(CliValidate, EveryExampleJobIsValid) {
 
 TEST(CliJob, EveryExampleRunsToASchemaValidResult) {
   const std::vector<fs::path> examples = example_jobs();
-  if (examples.empty()) {
-    GTEST_SKIP() << "no studies/examples/*.job.json yet: nothing was run";
-  }
+  ASSERT_FALSE(examples.empty()) << "no studies/examples/*.job.json: nothing was run";
   for (const fs::path& file : examples) {
     SCOPED_TRACE(file.filename().string());
     ScratchDir scratch;

@@ -174,7 +174,7 @@ TEST(StudyCli, OneAndTwoWorkersStoreIdenticalPhysicsWithTheEngine) {
   Workdir w;
   const std::string base =
       std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/soft_inplane_mu03.job.json";
-  if (!std::filesystem::exists(base)) GTEST_SKIP() << "no example job";
+  ASSERT_TRUE(std::filesystem::exists(base)) << "the example job is part of the repository";
   const std::string study = w.write("d.json", R"({"schema":"rotorsweep.study/1","name":"det",
       "base":{"$ref":")" + base + R"("},
       "axes":[{"path":"/condition/advance_ratio","values":[0.1,0.35]},
@@ -197,7 +197,7 @@ TEST(StudyCli, EnginePhysicsFailureIsStoredAndTheRestCompletes) {
   Workdir w;
   const std::string base =
       std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/soft_inplane_mu03.job.json";
-  if (!std::filesystem::exists(base)) GTEST_SKIP() << "no example job";
+  ASSERT_TRUE(std::filesystem::exists(base)) << "the example job is part of the repository";
   // CT = 0.045 (CT/sigma 0.64) is far past stall for this rotor: the trim cannot converge.
   const std::string study = w.write("f.json", R"({"schema":"rotorsweep.study/1","name":"engfail",
       "base":{"$ref":")" + base + R"(","trim":{"max_iterations":1}},

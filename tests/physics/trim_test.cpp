@@ -20,9 +20,8 @@ nlohmann::json articulated_job(double mu, double CT) {
   j["trim"] = {{"type", "wind_tunnel"}};
   j["rotor"]["airfoil"]["cd0"] = 0.01;
   // The textbook strip theory takes the angle of attack at the feathering axis (no
-  // pitch-rate lift); with the three-quarter chord on the axis the engine's quasi-steady
-  // theory (Greenberg, C = 1) reduces to it exactly.
-  j["rotor"]["blade"]["ac_offset_chord"] = 0.5;
+  // pitch-rate lift from the cyclic pitch rate).
+  j["aero"]["pitch_rate_lift"] = false;
   return j;
 }
 
