@@ -93,8 +93,11 @@ TEST(HubLoads, FixedFrameHarmonicsAreTheRotatingOnesTransferred) {
   j["analysis"] = "response";
   j["numerics"]["harmonics"] = 12;  // rotating harmonics up to 9 feed fixed ones up to 8
   const auto r = run_ok(j);
-  const int N = 4;
-  const double scale = 2 * 3.141592653589793 * 0.07 / (5.5 * N);  // a sigma / (gamma N)
+  const auto& rotor = j.at("rotor");
+  const int N = rotor.at("blades").get<int>();
+  const double scale = rotor.at("airfoil").at("lift_slope").get<double>() *
+                       rotor.at("solidity").get<double>() /
+                       (rotor.at("lock_number").get<double>() * N);  // a sigma / (gamma N)
   const auto& root = r.at("response").at("root_loads");
   const auto& hub = r.at("response").at("hub_loads");
   // Rotating harmonic n of a root component as a complex number c_n = f_nc - i f_ns (n > 0),
@@ -258,6 +261,7 @@ TEST(Determinism, ShootingFloquetIsByteIdenticalOnOneTwoThreeThreads) {
   j["numerics"]["stability_method"] = "floquet";
   auto a = run_ok(j, 1);
   ASSERT_EQ(a.at("trim").at("method"), "shooting");
+  ASSERT_EQ(a.at("damping").at("method"), "floquet");  // variational, not harmonic balance
   a.erase("summary");
   for (int threads : {2, 3}) {
     auto b = run_ok(j, threads);
