@@ -129,9 +129,10 @@ TEST(ForwardFlightFlap, FloquetMatchesIndependentIntegration) {
 // The textbook strip theory takes the angle of attack at the feathering axis, so the job
 // turns the three-quarter-chord pitch-rate lift off (`aero.pitch_rate_lift: false`); with it
 // on, the cyclic pitch rate adds (gamma/2) theta' d34 int r U_T dr to the forcing and the
-// response differs by ~1e-4 rad, which the second half shows. The engine's periodic solution
-// is a harmonic balance whose dropped harmonics are below its truncation tolerance (1e-7 rad)
-// and the RK4 reference is good to 1e-12, so 5e-7 rad (3e-5 deg) bounds the difference.
+// response differs by ~1e-3 rad, which the second half shows. The problem is linear with
+// smooth coefficients, so the engine's harmonic balance converges spectrally (measured
+// agreement 4e-15 rad at mu = 0.15); the RK4 reference's global error is ~ (2 pi / 4096)^4 ~
+// 5e-12 of the response, so 1e-10 rad bounds the difference, and 1e-12 the thrust.
 TEST(ForwardFlightFlap, CyclicPitchResponseIsJohnsonsFlapEquation) {
   constexpr double kDeg = kPi / 180.0;
   for (double mu : {0.15, 0.35}) {
@@ -150,14 +151,14 @@ TEST(ForwardFlightFlap, CyclicPitchResponseIsJohnsonsFlapEquation) {
     spec["aero"]["pitch_rate_lift"] = false;
     const auto r = run_ok(spec);
     const auto& h = r.at("response").at("harmonics").at("flap_deg");
-    const double tol = 5e-7 / kDeg;
+    const double tol = 1e-10 / kDeg;
     EXPECT_NEAR(h.at("mean").get<double>(), ref.mean / kDeg, tol) << "mu=" << mu;
     for (int n = 1; n <= 4; ++n) {
       EXPECT_NEAR(h.at("cos")[n - 1].get<double>(), ref.cos[n - 1] / kDeg, tol) << n;
       EXPECT_NEAR(h.at("sin")[n - 1].get<double>(), ref.sin[n - 1] / kDeg, tol) << n;
     }
     // Thrust of the same strip theory: CT = sigma a <int F_z dr>.
-    EXPECT_NEAR(r.at("trim").at("CT").get<double>(), 0.07 * 2 * kPi * ref.CT_over_sigma_a, 1e-9)
+    EXPECT_NEAR(r.at("trim").at("CT").get<double>(), 0.07 * 2 * kPi * ref.CT_over_sigma_a, 1e-12)
         << "mu=" << mu;
 
     // The default (pitch-rate lift on) is a different model: its 1/rev flapping moves.
@@ -166,7 +167,7 @@ TEST(ForwardFlightFlap, CyclicPitchResponseIsJohnsonsFlapEquation) {
     const auto& g = with.at("response").at("harmonics").at("flap_deg");
     const double d = std::hypot(g.at("cos")[0].get<double>() - ref.cos[0] / kDeg,
                                 g.at("sin")[0].get<double>() - ref.sin[0] / kDeg);
-    EXPECT_GT(d, 100 * tol) << "pitch-rate lift has no effect at mu=" << mu;
+    EXPECT_GT(d, 1e-4 / kDeg) << "pitch-rate lift has no effect at mu=" << mu;
   }
 }
 

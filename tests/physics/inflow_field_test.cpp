@@ -113,10 +113,10 @@ TEST(InflowField, ShaftTiltedMomentumInflowIsGlauerts) {
 // controls. The test solves the coupled problem itself: flap equation with the inflow forcing
 // lambda_u = mu tan alpha_s + lambda_i and the gradients kx, ky of REFERENCE section 8
 // (TextbookFlap.hpp), its thrust CT = sigma a <int F_z dr>, and lambda_i = Glauert(CT),
-// iterated to a fixed point. The engine's lambda_i, CT and flapping must be the same. Tolerance
-// as the cyclic-pitch response test: 5e-7 rad on the flapping (the harmonic balance drops
-// harmonics below 1e-7 rad), 1e-9 on CT and lambda_i (trim residual tolerance 1e-8 on
-// residuals of O(1) sensitivity; measured agreement ~1e-11).
+// iterated to a fixed point. The engine's lambda_i, CT and flapping must be the same. The
+// job's trim tolerance is 1e-12 (the momentum equation is one of its residuals); tolerances
+// as the cyclic-pitch response test: 1e-10 rad on the flapping (RK4 reference ~5e-12,
+// spectral harmonic balance), 1e-11 on CT and lambda_i.
 TEST(InflowField, TextbookBladeInDreesInflowWithShaftTilt) {
   const double gamma = 6.0, p = 1.05, mu = 0.25, alpha_s = -3.0 * kDeg, sa = 0.07 * 2 * kPi;
   TextbookFlapCase k;
@@ -142,13 +142,14 @@ TEST(InflowField, TextbookBladeInDreesInflowWithShaftTilt) {
   spec["condition"]["shaft_angle_deg"] = -3.0;
   spec["trim"]["controls_deg"] = {{"theta0", 8.0}, {"theta1c", 1.0}, {"theta1s", -3.0}};
   spec["aero"]["pitch_rate_lift"] = false;
+  spec["trim"]["tolerance"] = 1e-12;
   const auto r = run_ok(spec);
   const auto& t = r.at("trim");
-  EXPECT_NEAR(t.at("lambda_i").get<double>(), li, 1e-9);
-  EXPECT_NEAR(t.at("CT").get<double>(), sa * sol.CT_over_sigma_a, 1e-9);
-  EXPECT_NEAR(t.at("lambda_mean").get<double>(), mu * std::tan(alpha_s) + li, 1e-9);
+  EXPECT_NEAR(t.at("lambda_i").get<double>(), li, 1e-11);
+  EXPECT_NEAR(t.at("CT").get<double>(), sa * sol.CT_over_sigma_a, 1e-11);
+  EXPECT_NEAR(t.at("lambda_mean").get<double>(), mu * std::tan(alpha_s) + li, 1e-11);
   const auto& h = r.at("response").at("harmonics").at("flap_deg");
-  const double tol = 5e-7 / kDeg;
+  const double tol = 1e-10 / kDeg;
   EXPECT_NEAR(h.at("mean").get<double>(), sol.mean / kDeg, tol);
   for (int n = 1; n <= 4; ++n) {
     EXPECT_NEAR(h.at("cos")[n - 1].get<double>(), sol.cos[n - 1] / kDeg, tol) << n;
@@ -157,7 +158,7 @@ TEST(InflowField, TextbookBladeInDreesInflowWithShaftTilt) {
   // The gradients matter here: without them (uniform inflow) the lateral flapping differs.
   TextbookFlapCase u = k;
   u.kx = u.ky = 0.0;
-  EXPECT_GT(std::abs(solve_textbook_flap(u).cos[0] - sol.cos[0]), 100 * 5e-7);
+  EXPECT_GT(std::abs(solve_textbook_flap(u).cos[0] - sol.cos[0]), 1e-4);
 }
 
 }  // namespace
