@@ -3,7 +3,9 @@ project(rotorsweep VERSION 0.1.0 LANGUAGES CXX)
 
 # Bumped whenever a change can alter any physics field of any result: part of every job key.
 # rs-model-2: harmonic balance became the default periodic method (results move ~1e-6).
-set(ROTORSWEEP_MODEL_VERSION "rs-model-2")
+# rs-model-3: small_angle is the Ormiston-Hodges second-order model (its loads consistent with
+# its equations), flap_lag_coupling is Ormiston-Hodges' R (springs in series): physics fields change.
+set(ROTORSWEEP_MODEL_VERSION "rs-model-3")
 
 option(ROTORSWEEP_TESTS "build the GoogleTest suites" ON)
 option(ROTORSWEEP_BENCH "build the Google Benchmark programs" ON)

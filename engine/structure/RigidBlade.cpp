@@ -1,5 +1,6 @@
 #include "engine/structure/RigidBlade.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/core/GaussLegendre.hpp"
@@ -19,6 +20,38 @@ Mat3 rot_y(double t) {
 }
 /// z x (z x v): the centripetal operator of a unit spin about z.
 Vec3 centripetal(const Vec3& v) { return Vec3(-v.x(), -v.y(), 0.0); }
+
+/// The generator of angle k at zero deflection applied to v: dT/da_k at a = 0 for
+/// T = Ry(-beta) Rz(-zeta) Rx(theta), i.e. -y x v, -z x v, x x v.
+Vec3 generator(int k, const Vec3& v) {
+  return k == 0 ? Vec3(-kY.cross(v)) : k == 1 ? Vec3(-kZ.cross(v)) : Vec3(kX.cross(v));
+}
+
+/// Taylor coefficients at a = 0 of the position of a point rho (in the pitched, twisted
+/// section at zero root pitch) outboard of the hinge: since T is a product of one-angle
+/// rotations in the order flap, lag, pitch, d^n p / da_i da_j ... = G_i G_j ... rho with the
+/// indices sorted (flap left of lag left of pitch).
+struct PointTaylor {
+  Vec3 d1[3];        ///< dp/da_k
+  Vec3 d2[3][3];     ///< d2p/da_k da_l
+  Vec3 d3[3][3][3];  ///< d3p/da_k da_l da_m
+};
+PointTaylor point_taylor(const Vec3& rho) {
+  PointTaylor t;
+  for (int k = 0; k < 3; ++k) t.d1[k] = generator(k, rho);
+  for (int k = 0; k < 3; ++k) {
+    for (int l = 0; l < 3; ++l) {
+      const int i = std::min(k, l), j = std::max(k, l);
+      t.d2[k][l] = generator(i, generator(j, rho));
+      for (int m = 0; m < 3; ++m) {
+        int s[3] = {k, l, m};
+        std::sort(s, s + 3);
+        t.d3[k][l][m] = generator(s[0], generator(s[1], generator(s[2], rho)));
+      }
+    }
+  }
+  return t;
+}
 
 // Without twist every inertial term is a polynomial of degree <= 2 in the span coordinate,
 // so 2 Gauss points are exact; with twist the chordwise points turn along the span and 6
@@ -68,40 +101,30 @@ RigidBlade::RigidBlade(const RigidBladeParams& params) : params_(params) {
     mass_ += 2.0 * m;
   }
 
-  // Linearized inertial operator about a = 0 (angle space), and the uncoupled inertias and
-  // centrifugal stiffnesses that size the springs.
-  zero_pose_ = pose(BladeAngles{});
-  const BladePose& zero = zero_pose_;
+  // Taylor coefficients about a = 0 (angle space) of the inertial generalized force, to
+  // second order in (a, a', a''): g = M(a) a'' + G[a', a'] + C0 a' + C1[a, a'] + F0 + K0 a +
+  // F2[a, a] (the small-angle model), and the uncoupled inertias and centrifugal stiffnesses
+  // that size the springs (M0, K0).
   for (const auto& mp : mass_points_) {
-    Vec3 pos, hess;
-    Mat3 Pa, frame;
-    exact_point(zero, mp.s, mp.y, mp.cos_twist, mp.sin_twist, pos, Pa, hess, frame);
-    M0_ += mp.m * Pa.transpose() * Pa;
+    const Vec3 rho(mp.s, mp.cos_twist * mp.y, mp.sin_twist * mp.y);
+    const Vec3 p0 = e * kX + rho;
+    const PointTaylor t = point_taylor(rho);
+    const double m = mp.m;
     for (int k = 0; k < 3; ++k) {
+      F0_(k) += m * t.d1[k].dot(centripetal(p0));
       for (int l = 0; l < 3; ++l) {
-        C0_(k, l) += 2.0 * mp.m * Pa.col(k).dot(kZ.cross(Vec3(Pa.col(l))));
-        K0_(k, l) += mp.m * Pa.col(k).dot(centripetal(Pa.col(l)));
-      }
-    }
-    // Second-derivative (geometric) part: d/da_l of dp/da_k . centripetal(p).
-    for (int k = 0; k < 3; ++k) {
-      for (int l = 0; l < 3; ++l) {
-        BladeAngles unit;
-        unit.rate = Vec3::Zero();
-        unit.rate(k) += 1.0;
-        unit.rate(l) += 1.0;
-        Vec3 hkl_p, hk, hl;
-        Mat3 P1, F1;
-        Vec3 x1;
-        exact_point(pose(unit), mp.s, mp.y, mp.cos_twist, mp.sin_twist, x1, P1, hkl_p, F1);
-        BladeAngles uk, ul;
-        uk.rate(k) = 1.0;
-        ul.rate(l) = 1.0;
-        exact_point(pose(uk), mp.s, mp.y, mp.cos_twist, mp.sin_twist, x1, P1, hk, F1);
-        exact_point(pose(ul), mp.s, mp.y, mp.cos_twist, mp.sin_twist, x1, P1, hl, F1);
-        // Polarization: H(ek+el) = Hkk + 2Hkl + Hll -> Hkl = (H(ek+el) - Hkk - Hll) / 2.
-        const Vec3 Hkl = 0.5 * (hkl_p - hk - hl);
-        K0_(k, l) += mp.m * Hkl.dot(centripetal(pos));
+        M0_(k, l) += m * t.d1[k].dot(t.d1[l]);
+        C0_(k, l) += 2.0 * m * t.d1[k].dot(kZ.cross(t.d1[l]));
+        K0_(k, l) += m * (t.d1[k].dot(centripetal(t.d1[l])) + t.d2[k][l].dot(centripetal(p0)));
+        for (int j = 0; j < 3; ++j) {
+          M1_[j](k, l) += m * (t.d2[k][j].dot(t.d1[l]) + t.d1[k].dot(t.d2[l][j]));
+          G_[k](l, j) += m * t.d1[k].dot(t.d2[l][j]);
+          C1_[j](k, l) +=
+              2.0 * m * (t.d2[k][j].dot(kZ.cross(t.d1[l])) + t.d1[k].dot(kZ.cross(t.d2[l][j])));
+          F2_[k](l, j) +=
+              m * (0.5 * t.d1[k].dot(centripetal(t.d2[l][j])) +
+                   t.d2[k][l].dot(centripetal(t.d1[j])) + 0.5 * t.d3[k][l][j].dot(centripetal(p0)));
+        }
       }
     }
   }
@@ -224,39 +247,65 @@ void RigidBlade::point(double r, double y, const BladePose& pose, PointKinematic
     out.pitch_accel_bias = ang.accel_bias(2) + ang.rate(0) * ang.rate(1) * pose.cos_lag;
     return;
   }
-  // First order in the blade angles about the undeflected blade (zero control pitch).
-  const BladePose& zero = zero_pose_;
-  Vec3 p0, hess;
-  Mat3 P0, section0;
-  exact_point(zero, s, y, ct, st, p0, P0, hess, section0);
-  out.p = p0 + P0 * ang.a;
-  out.v = P0 * ang.rate;
-  out.accel_bias = P0 * ang.accel_bias;
-  out.J = P0 * A_;
-  Mat3 dframe = Mat3::Zero();  // -Sy beta - Sz zeta applied to the identity
-  for (int c = 0; c < 3; ++c) {
-    const Vec3 e = Mat3::Identity().col(c);
-    dframe.col(c) = -ang.a(0) * kY.cross(e) - ang.a(1) * kZ.cross(e);
-  }
-  out.frame = Mat3::Identity() + dframe;
+  // Small angles: velocities to first order in the blade angles (the undeflected point's
+  // position, the first-order frame), so that U_T = (e + s)(1) - s zeta' + mu sin psi -
+  // mu zeta cos psi and U_P = lambda + s beta' + mu beta cos psi for an axis point.
+  const Vec3 rho(s, ct * y, st * y);
+  out.p = params_.hinge_offset * kX + rho;
+  Mat3 P0;
+  for (int k = 0; k < 3; ++k) P0.col(k) = generator(k, rho);
+  out.v.noalias() = P0 * ang.rate;
+  out.accel_bias.noalias() = P0 * ang.accel_bias;
+  out.J.noalias() = P0 * A_;
+  // Flap-lag frame to first order: chord axis y + zeta x, normal z - beta x; the span axis
+  // stays x so that moments about the undeflected hinge axes are the generalized forces.
+  out.frame << 1.0, ang.a(1), -ang.a(0), 0.0, 1.0, 0.0, 0.0, 0.0, 1.0;
   out.section = out.frame;
   out.pitch_rate = ang.rate(2);
   out.pitch_rate_dq = A_.row(2);
   out.pitch_accel_bias = ang.accel_bias(2);
 }
 
+Vec3 RigidBlade::small_angle_inertia(const Vec3& a, const Vec3& rate, const Vec3& accel,
+                                     Mat3* mass) const {
+  Mat3 Ma = M0_, Ca = C0_;
+  for (int j = 0; j < 3; ++j) {
+    Ma += a(j) * M1_[j];
+    Ca += a(j) * C1_[j];
+  }
+  Vec3 g = Ma * accel + Ca * rate + F0_ + K0_ * a;
+  for (int k = 0; k < 3; ++k) g(k) += rate.dot(G_[k] * rate) + a.dot(F2_[k] * a);
+  if (mass) *mass = Ma;
+  return g;
+}
+
+RigidBlade::SpringMatrix RigidBlade::spring_matrix(double theta) const {
+  // Ormiston-Hodges: flexibility C = (1 - R) D^-1 + R T^T D^-1 T (hub springs unrotated in
+  // series with blade springs rotated by theta), D = diag(kb, kz). Closed form of C^-1:
+  // K = rho N, N = [[kb - R s^2 d, R c s d], [R c s d, kz + R s^2 d]], d = kb - kz,
+  // rho = kb kz / (kb kz + R (1 - R) s^2 d^2) (= 1 when the series term vanishes).
+  const double R = params_.flap_lag_coupling;
+  const double kb = spring_[0], kz = spring_[1], d = kb - kz;
+  const double c = std::cos(theta), s = std::sin(theta);
+  const double s2 = s * s, cs = c * s, sin2 = 2.0 * cs, cos2 = c * c - s2;
+  const double series = R * (1.0 - R) * d * d;
+  const double det = kb * kz + series * s2;
+  const double rho = series * s2 == 0.0 ? 1.0 : kb * kz / det;
+  const double drho = series * s2 == 0.0 ? 0.0 : -kb * kz * series * sin2 / (det * det);
+  Eigen::Matrix2d N, dN;
+  N << kb - R * s2 * d, R * cs * d, R * cs * d, kz + R * s2 * d;
+  dN << -R * d * sin2, R * d * cos2, R * d * cos2, R * d * sin2;
+  SpringMatrix out;
+  out.K = rho * N;
+  out.dK = rho * dN + drho * N;
+  return out;
+}
+
 Vec3 RigidBlade::spring_force(const Vec3& a) const {
-  const double rt = params_.flap_lag_coupling * a(2);
-  const double c = std::cos(rt), s = std::sin(rt);
-  const double db = a(0) - params_.precone, z = a(1);
-  const double uf = db * c + z * s;   // along the principal flap-bending direction
-  const double ul = -db * s + z * c;  // along the principal lag-bending direction
-  const double kb = spring_[0], kz = spring_[1];
-  Vec3 f;
-  f(0) = -(kb * uf * c - kz * ul * s);
-  f(1) = -(kb * uf * s + kz * ul * c);
-  f(2) = params_.small_angle ? 0.0 : -params_.flap_lag_coupling * uf * ul * (kb - kz);
-  return f;
+  const SpringMatrix k = spring_matrix(a(2));
+  const Eigen::Vector2d u(a(0) - params_.precone, a(1));
+  const Eigen::Vector2d fu = -(k.K * u);
+  return Vec3(fu(0), fu(1), -0.5 * u.dot(k.dK * u));
 }
 
 void RigidBlade::structural(const BladePose& pose, const DofVec& q, const DofVec& qd, DofMat& M,
@@ -265,8 +314,9 @@ void RigidBlade::structural(const BladePose& pose, const DofVec& q, const DofVec
   M.setZero(ndof_, ndof_);
   f.setZero(ndof_);
   if (params_.small_angle) {
-    M.noalias() = A_.transpose() * M0_ * A_;
-    const Vec3 g = M0_ * ang.accel_bias + C0_ * ang.rate + K0_ * ang.a;
+    Mat3 Ma;
+    const Vec3 g = small_angle_inertia(ang.a, ang.rate, ang.accel_bias, &Ma);
+    M.noalias() = A_.transpose() * Ma * A_;
     f.noalias() -= A_.transpose() * g;
   } else {
     Vec3 p, hess;
@@ -296,19 +346,26 @@ void RigidBlade::inertial_resultant(const BladePose& pose, const DofVec& qdd, Ve
   force.setZero();
   moment.setZero();
   const Vec3 add = A_ * qdd + ang.accel_bias;
-  const BladePose& zero = zero_pose_;
+  if (params_.small_angle) {
+    // Force to first order; moment about the hinge from the generalized inertial forces of
+    // the equations of motion along the undeflected hinge axes (flap -y, lag -z, pitch x),
+    // so that the root moments are those the hinge springs balance.
+    for (const auto& mp : mass_points_) {
+      const Vec3 rho(mp.s, mp.cos_twist * mp.y, mp.sin_twist * mp.y);
+      Mat3 P0;
+      for (int k = 0; k < 3; ++k) P0.col(k) = generator(k, rho);
+      const Vec3 p = params_.hinge_offset * kX + rho + P0 * ang.a;
+      force += mp.m * (P0 * add + 2.0 * kZ.cross(Vec3(P0 * ang.rate)) + centripetal(p));
+    }
+    const Vec3 g = small_angle_inertia(ang.a, ang.rate, add, nullptr);
+    moment = params_.hinge_offset * kX.cross(force) - g(0) * kY - g(1) * kZ + g(2) * kX;
+    return;
+  }
   for (const auto& mp : mass_points_) {
     Vec3 p, hess;
     Mat3 Pa, frame;
-    Vec3 acc;
-    if (params_.small_angle) {
-      exact_point(zero, mp.s, mp.y, mp.cos_twist, mp.sin_twist, p, Pa, hess, frame);
-      p += Pa * ang.a;
-      acc = Pa * add + 2.0 * kZ.cross(Vec3(Pa * ang.rate)) + centripetal(p);
-    } else {
-      exact_point(pose, mp.s, mp.y, mp.cos_twist, mp.sin_twist, p, Pa, hess, frame);
-      acc = Pa * add + hess + 2.0 * kZ.cross(Vec3(Pa * ang.rate)) + centripetal(p);
-    }
+    exact_point(pose, mp.s, mp.y, mp.cos_twist, mp.sin_twist, p, Pa, hess, frame);
+    const Vec3 acc = Pa * add + hess + 2.0 * kZ.cross(Vec3(Pa * ang.rate)) + centripetal(p);
     force += mp.m * acc;
     moment += mp.m * p.cross(acc);
   }

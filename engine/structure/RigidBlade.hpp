@@ -68,6 +68,22 @@ class RigidBlade {
 
   /// Spring constants (per unit angle, over I_beta Omega^2): flap, lag, torsion.
   const std::array<double, 3>& springs() const { return spring_; }
+
+  /// Flap-lag stiffness at root pitch theta and its derivative in theta (over I_beta Omega^2
+  /// per rad^2): the spring energy is (1/2) u^T K(theta) u, u = (beta - precone, zeta).
+  struct SpringMatrix {
+    Eigen::Matrix2d K = Eigen::Matrix2d::Zero();
+    Eigen::Matrix2d dK = Eigen::Matrix2d::Zero();
+  };
+  /// Ormiston and Hodges' springs in series: hub flexibility (1 - R) D^-1 inboard of the
+  /// pitch bearing and blade flexibility R T(theta)^T D^-1 T(theta) outboard, with D the flap
+  /// and lag springs and R = flap_lag_coupling.
+  SpringMatrix spring_matrix(double theta) const;
+
+  /// Small-angle inertial generalized force in angle space (flap, lag, pitch), the
+  /// second-order Taylor polynomial in (a, a', a'') of the exact one about a = 0; `mass`
+  /// (when non-null) receives its a''-coefficient M0 + M1[a].
+  Vec3 small_angle_inertia(const Vec3& a, const Vec3& rate, const Vec3& accel, Mat3* mass) const;
   /// Generalized inertia at zero deflection of each angle (flap, lag, pitch).
   const std::array<double, 3>& angle_inertia() const { return inertia0_; }
   /// Blade mass outboard of the hinge (over I_beta / R^2) and its first moment about the
@@ -95,9 +111,15 @@ class RigidBlade {
   std::array<double, 3> inertia0_{0, 0, 0};
   std::array<double, 3> damper_{0, 0, 0};
   double mass_ = 0.0;
-  // Linearized inertial operator about a = 0 in angle space (small_angle).
+  // Taylor coefficients of the inertial generalized force about a = 0 in angle space
+  // (small_angle_inertia; M0 and K0 also size the springs). M1_[j](k, l): d M_kl / d a_j;
+  // G_[k](l, m): rate-rate term; C1_[j](k, l): d C_kl / d a_j; F2_[k](l, m): angle-angle term.
   Mat3 M0_ = Mat3::Zero(), C0_ = Mat3::Zero(), K0_ = Mat3::Zero();
-  BladePose zero_pose_;  ///< pose of the undeflected blade at zero pitch
+  Vec3 F0_ = Vec3::Zero();
+  std::array<Mat3, 3> M1_{Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
+  std::array<Mat3, 3> G_{Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
+  std::array<Mat3, 3> C1_{Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
+  std::array<Mat3, 3> F2_{Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
 };
 
 }  // namespace rotorsweep::structure
