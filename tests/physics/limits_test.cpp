@@ -1,5 +1,5 @@
-/// Limits and invariants a physicist checks: spring sizing, conservative in-vacuo dynamics,
-/// fixed-frame harmonics, linear range, quadrature convergence, determinism.
+/// Limits and invariants a physicist checks: the centrifugal spring limit, conservative in-vacuo
+/// dynamics, fixed-frame harmonics, linear range, quadrature convergence, determinism.
 
 #include <gtest/gtest.h>
 
@@ -20,24 +20,9 @@ nlohmann::json modes_job(const std::vector<std::string>& dofs, double e) {
   return j;
 }
 
-// Each dof alone, in vacuo, vibrates at exactly the requested rotating frequency: the springs
-// are sized from the model's own centrifugal stiffness (exact by construction, to roundoff of
-// the finite-difference Jacobian).
-TEST(SpringSizing, UncoupledFrequenciesAreTheInputs) {
-  for (double e : {0.0, 0.05}) {
-    const struct {
-      const char* dof;
-      double f;
-    } cases[] = {{"flap", 1.125}, {"lag", 0.732}, {"torsion", 3.17}};
-    for (const auto& c : cases) {
-      const auto r = run_ok(modes_job({c.dof}, e));
-      ASSERT_EQ(r.at("modes").size(), 1u);
-      EXPECT_NEAR(r.at("modes")[0].at("frequency_per_rev").get<double>(), c.f, 1e-8)
-          << c.dof << " e=" << e;
-      EXPECT_EQ(r.at("modes")[0].at("label"), std::string(c.dof) + "1");
-    }
-  }
-}
+// Spring sizing against closed forms: tests/physics/rigid_blade_test.cpp (SpringSizing,
+// CentrifugalFrequency); the former check here, that each dof alone has its input
+// frequency, held by construction.
 
 // Centrifugal stiffening: a hinged blade with zero spring has nu_beta^2 = 1 + (3/2) e/(1-e)
 // (uniform mass) and nu_zeta^2 = (3/2) e/(1-e); asking for less needs a negative spring,
