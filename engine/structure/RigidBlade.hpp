@@ -6,21 +6,28 @@
 /// feathering bearing. The blade outboard of e is rigid with uniform mass; each section has
 /// its mass at two chordwise points that reproduce the cg offset x_I and the radius of
 /// gyration k_m about the feathering axis. Springs at the hinges are sized so that each dof
-/// alone has the requested rotating frequency at zero pitch (centrifugal stiffness is
-/// computed from the same kinematics). The flap and lag springs rotate with a fraction R of
-/// the root pitch (Ormiston-Hodges structural flap-lag coupling).
+/// alone has the requested rotating frequency in the hub plane (beta = zeta = 0, zero pitch;
+/// centrifugal stiffness from the same kinematics); precone is the flap spring's relaxed
+/// angle. Flap and lag springs follow Ormiston and Hodges (1972): hub springs in series with
+/// blade springs rotated by the root pitch, blade fraction of the flexibility R.
 ///
 /// Generalized coordinates q: the active subset of (beta, zeta, phi), with phi the elastic
 /// twist at the feathering bearing. Blade angles a = (beta, zeta, theta) with
 /// theta = theta_c(psi) + phi - K_P_beta beta - K_P_zeta zeta (pitch-flap and pitch-lag
-/// couplings are kinematic). Held dofs: beta = precone, zeta = 0, phi = 0.
+/// couplings are kinematic). Held dofs are coordinates fixed at beta = precone, zeta = 0,
+/// phi = 0; their springs stay in the spring energy.
 ///
 /// Equations (nondimensional, Omega = 1, masses over I_beta / R^3 so the flap inertia about
 /// the hinge is 1): M(q) q'' = f(psi, q, q') + Q_ext, from d'Alembert's principle in the
-/// rotating frame: sum over mass points of m J^T (a_rel + 2 z x v + z x (z x p)). With
-/// small_angle the inertial loads are replaced by their linearization about the undeflected
-/// blade (constant mass, gyroscopic and centrifugal-stiffness matrices: the textbook linear
-/// equations) and point kinematics are taken to first order in the blade angles.
+/// rotating frame: sum over mass points of m J^T (a_rel + 2 z x v + z x (z x p)).
+///
+/// small_angle reproduces Ormiston and Hodges (1972) / Johnson (Helicopter Theory ch. 12,
+/// Rotorcraft Aeromechanics ch. 16): inertial loads are the second-order Taylor polynomial
+/// of the exact ones about a = 0 (central hinge, line mass: beta'' + beta (1 - 2 zeta') and
+/// zeta'' + 2 beta beta'), point velocities to first order (U_T = r - s zeta' + mu sin psi -
+/// mu zeta cos psi, U_P = lambda + s beta' + mu beta cos psi with s = r - e), positions and
+/// moment arms undeflected, and root moments about the undeflected hinge axes equal to the
+/// generalized forces of the equations.
 
 #include <array>
 #include <string>
@@ -53,7 +60,9 @@ class RigidBlade {
 
   /// Kinematics of the point at radius r (>= e) and chordwise offset y (over R, positive
   /// toward the leading edge) from the feathering axis. `frame` is the flap-lag frame
-  /// (before pitch); the section frame is frame * Rx(pitch).
+  /// (before pitch); the section frame is frame * Rx(pitch). With small_angle: p is the
+  /// undeflected position, v and J first order, and `frame` the first-order flap-lag frame
+  /// (chord axis y + zeta x, normal z - beta x) with span axis x.
   void point(double r, double y, const BladePose& pose, PointKinematics& out) const;
 
   /// Mass matrix and the generalized force of springs, dampers and inertial terms not
@@ -62,7 +71,9 @@ class RigidBlade {
                   DofVec& f) const;
 
   /// Sum over the blade of m * (inertial acceleration) and of p x m * acceleration, about
-  /// the hub center, rotating frame, for given q'' (force summation of root loads).
+  /// the hub center, rotating frame, for given q'' (force summation of root loads). With
+  /// small_angle the force is first order and the moment about the hinge is the generalized
+  /// inertial force along the undeflected axes (flap -y, lag -z, pitch x).
   void inertial_resultant(const BladePose& pose, const DofVec& qdd, Vec3& force,
                           Vec3& moment) const;
 

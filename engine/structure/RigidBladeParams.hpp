@@ -19,8 +19,8 @@ struct RigidDofs {
 /// feathering bearing, all three with springs; uniform mass outboard of the hinges.
 struct RigidBladeParams {
   RigidDofs dofs;
-  double flap_frequency = 1.0;       ///< uncoupled rotating flap frequency at zero pitch, /rev
-  double lag_frequency = 0.7;        ///< uncoupled rotating lag frequency at zero pitch, /rev
+  double flap_frequency = 1.0;       ///< uncoupled rotating flap frequency, hub plane, /rev
+  double lag_frequency = 0.7;        ///< uncoupled rotating lag frequency, hub plane, /rev
   double torsion_frequency = 4.0;    ///< uncoupled rotating torsion frequency, /rev
   double hinge_offset = 0.0;         ///< e, flap and lag hinge radius over R
   double precone = 0.0;              ///< beta_p, rad: the flap spring is relaxed at beta = beta_p
@@ -28,13 +28,13 @@ struct RigidBladeParams {
   double chord = 0.05;               ///< c / R (= pi sigma / N for rectangular blades)
   double cg_offset = 0.0;            ///< x_I, chordwise cg ahead of the feathering axis, over c
   double radius_of_gyration = 0.25;  ///< k_m, mass radius of gyration about the axis, over c
-  double flap_lag_coupling = 0.0;    ///< Ormiston-Hodges R: fraction of pitch seen by springs
+  double flap_lag_coupling = 0.0;    ///< Ormiston-Hodges R: blade (outboard) share of flexibility
   double pitch_flap = 0.0;           ///< K_P_beta = tan(delta3): pitch change -K_P_beta beta
   double pitch_lag = 0.0;            ///< K_P_zeta: pitch change -K_P_zeta zeta
   double damping_flap = 0.0;         ///< structural viscous damping ratio, flap
   double damping_lag = 0.0;          ///< structural viscous damping ratio, lag
   double damping_torsion = 0.0;      ///< structural viscous damping ratio, torsion
-  bool small_angle = false;          ///< inertial loads linearized about the undeflected blade
+  bool small_angle = false;          ///< Ormiston-Hodges second-order model (RigidBlade.hpp)
 };
 
 }  // namespace rotorsweep::structure
