@@ -8,11 +8,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <complex>
 #include <numbers>
 #include <vector>
 
+#include "engine/core/GaussLegendre.hpp"
 #include "tests/physics/JobFixture.hpp"
 
 namespace rotorsweep::test {
@@ -154,6 +156,109 @@ TEST(FlapLagHover, SmallAngleMatchesOrmistonHodgesOverAGrid) {
           EXPECT_NEAR(e.imag(), s.imag(), 1e-6) << "R " << R << " pz " << pz << " th " << th << s;
         }
       }
+    }
+  }
+}
+
+/// The exact model's equations for the centrally hinged line-mass blade, written here from
+/// Lagrange's equations (T = (1/2) int m |p' + z x p|^2, p = r (cos b cos z, -sin z,
+/// sin b cos z) for the flap-then-lag hinge sequence):
+///   flap: b'' cz^2 - 2 b' z' cz sz - sb z' (cz^2 - sz^2 + 1) + sb cb cz^2 + [K u]_0 = Q_b
+///   lag:  z'' + sb b' + b'^2 cz sz + sb b' (cz^2 - sz^2) - sb^2 sz cz + [K u]_1 = Q_z
+/// and the engine's documented exact strip theory (engine/DESIGN.md): section frame
+/// Ry(-b) Rz(-z) Rx(theta), U_T and U_P from the relative air velocity in it (radial
+/// component ignored), angle of attack atan(U_P34 / U_T) with the pitch rate b' sin z at the
+/// three-quarter chord, lift a g(alpha) (g = alpha [1 - (2 alpha / pi)^8]) normal to the
+/// relative flow, drag cd0 along it; Q = int (dp/da) . F dr. Linearized here by central
+/// differences about the equilibrium found by Newton.
+std::vector<std::complex<double>> exact_eigenvalues(const HoverCase& h, int stations) {
+  const double g = h.gamma, th = h.theta_deg * kPi / 180.0, lam = h.lambda;
+  const double chord = kPi * 0.1 / 4, d34 = 0.5 * chord, qfac = g / (2 * kLiftSlope);
+  const Eigen::Matrix2d K = oh_stiffness(h.p_beta * h.p_beta - 1.0, h.p_zeta * h.p_zeta, h.R, th);
+  const GaussRule rule = gauss_legendre(stations, 0.0, 1.0);
+  auto accel = [&](const Eigen::Vector4d& x) {
+    const double b = x(0), z = x(1), bd = x(2), zd = x(3);
+    const double sb = std::sin(b), cb = std::cos(b), sz = std::sin(z), cz = std::cos(z);
+    const Eigen::Matrix3d BZ = (Eigen::AngleAxisd(-b, Eigen::Vector3d::UnitY()) *
+                                Eigen::AngleAxisd(-z, Eigen::Vector3d::UnitZ()))
+                                   .toRotationMatrix();
+    const Eigen::Matrix3d S =
+        BZ * Eigen::AngleAxisd(th, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    Eigen::Vector2d Q(0, 0);
+    for (int i = 0; i < stations; ++i) {
+      const double r = rule.nodes[i];
+      const Eigen::Vector3d p = r * Eigen::Vector3d(cb * cz, -sz, sb * cz);
+      const Eigen::Vector3d pb = r * Eigen::Vector3d(-sb * cz, 0, cb * cz);
+      const Eigen::Vector3d pz = r * Eigen::Vector3d(-cb * sz, -cz, -sb * sz);
+      const Eigen::Vector3d v = pb * bd + pz * zd;
+      const Eigen::Vector3d w = Eigen::Vector3d(0, 0, -lam) - v - Eigen::Vector3d::UnitZ().cross(p);
+      const double ut = -S.col(1).dot(w), up = -S.col(2).dot(w);
+      const double up34 = up - bd * sz * d34;
+      const double alpha = std::atan2(-up34, ut);
+      const double t = 2 * alpha / kPi;
+      const double cl = kLiftSlope * alpha * (1 - std::pow(t, 8));
+      const double speed = std::hypot(ut, up);
+      const double fy = qfac * speed * (-cl * up - h.cd0 * ut);
+      const double fz = qfac * speed * (cl * ut - h.cd0 * up);
+      const Eigen::Vector3d F = S.col(1) * fy + S.col(2) * fz;
+      Q += rule.weights[i] * Eigen::Vector2d(pb.dot(F), pz.dot(F));
+    }
+    const Eigen::Vector2d Ku = K * Eigen::Vector2d(b, z);
+    const double flap =
+        -2 * bd * zd * cz * sz - sb * zd * (cz * cz - sz * sz + 1) + sb * cb * cz * cz;
+    const double lag =
+        sb * bd + bd * bd * cz * sz + sb * bd * (cz * cz - sz * sz) - sb * sb * sz * cz;
+    return Eigen::Vector2d((Q(0) - Ku(0) - flap) / (cz * cz), Q(1) - Ku(1) - lag);
+  };
+  auto rhs = [&](const Eigen::Vector4d& x) {
+    const Eigen::Vector2d a = accel(x);
+    return Eigen::Vector4d(x(2), x(3), a(0), a(1));
+  };
+  auto jacobian = [&](const Eigen::Vector4d& x) {
+    Eigen::Matrix4d J;
+    const double eps = 1e-6;
+    for (int i = 0; i < 4; ++i) {
+      Eigen::Vector4d a = x, c = x;
+      a(i) += eps;
+      c(i) -= eps;
+      J.col(i) = (rhs(a) - rhs(c)) / (2 * eps);
+    }
+    return J;
+  };
+  Eigen::Vector4d x = Eigen::Vector4d::Zero();
+  for (int it = 0; it < 30; ++it) x -= jacobian(x).lu().solve(rhs(x));
+  EXPECT_LT(rhs(x).norm(), 1e-13);
+  const Eigen::Vector4cd ev = jacobian(x).eigenvalues();
+  std::vector<std::complex<double>> out;
+  for (int i = 0; i < 4; ++i)
+    if (ev(i).imag() > 0) out.push_back(ev(i));
+  return out;
+}
+
+// The full model against its own (exact) equations, written and linearized in the test: the
+// classic point and a stiff-in-plane blade with R = 1. Same 24-point Gauss rule on both
+// sides; the remaining difference is the engine's finite-difference Jacobian (~1e-8) and the
+// 1e-3-chord radius of gyration (2e-8). At the classic point the exact model's lag mode is
+// unstable too (issue 8: +0.0008 against Ormiston-Hodges' +0.0007).
+TEST(FlapLagHover, FullModelMatchesItsExactEquations) {
+  for (double R : {0.0, 1.0}) {
+    HoverCase h;
+    h.cd0 = 0.01;
+    h.R = R;
+    if (R == 1.0) h.p_zeta = 1.4;
+    const auto ref = exact_eigenvalues(h, 24);
+    ASSERT_EQ(ref.size(), 2u);
+    auto j = hover_job(h, false);
+    j["aero"]["stations"] = 24;
+    const auto r = run_ok(j);
+    for (const auto& s : ref) {
+      const auto e = nearest_mode(r, s);
+      EXPECT_NEAR(e.real(), s.real(), 1e-6) << "R " << R << " " << s;
+      EXPECT_NEAR(e.imag(), s.imag(), 1e-6) << "R " << R << " " << s;
+    }
+    if (R == 0.0) {
+      const auto lag = std::abs(ref[0].real()) < std::abs(ref[1].real()) ? ref[0] : ref[1];
+      EXPECT_NEAR(lag.real(), 0.0008, 0.00005);  // issue 8's figure (0.000814 here)
     }
   }
 }
