@@ -8,9 +8,12 @@
 
 #include "app/Commands.hpp"
 #include "app/JsonFile.hpp"
+#include "app/StudyJobKinds.hpp"
 #include "engine/core/SpecError.hpp"
 #include "engine/jobs/RunJob.hpp"
-#include "scheduler/StudyValidation.hpp"
+#include "scheduler/JobKey.hpp"
+#include "scheduler/Study.hpp"
+#include "scheduler/Sweep.hpp"
 
 namespace rotorsweep::app {
 
@@ -20,7 +23,10 @@ int run_job_file(const std::string& path, int threads) {
   const nlohmann::json spec = read_json_file(path);
   jobs::RunOptions opt;
   opt.omp_threads = threads;
-  const nlohmann::json result = jobs::run_job(spec, opt);
+  // The key a study would store this job under (invalid input throws SpecError: exit 2).
+  const std::string key = sched::job_key(normalized_engine_job(spec), jobs::model_version());
+  nlohmann::json result = jobs::run_job(spec, opt);
+  result["spec_key"] = key;
   std::cout << result.dump(2) << "\n";
   if (result.value("status", "") != "ok") {
     std::cerr << "rotorsweep: job failed: " << result.value("error", "") << "\n";
@@ -33,13 +39,25 @@ int validate_file(const std::string& path) {
   const nlohmann::json doc = read_json_file(path);
   const std::string schema = doc.is_object() ? doc.value("schema", "") : "";
   if (schema == "rotorsweep.study/1") {
+    // What `run --dry-run` checks: the study, then every point expanded and validated as a
+    // job, and every output selector against the result schema of the kinds met.
+    sched::SweepPlan plan;
     try {
-      sched::validate_study_json(doc, path);
+      const sched::Study study = sched::Study::from_json(doc, path);
+      const sched::JobKindRegistry kinds = study_job_kinds();
+      sched::SweepOptions options;
+      options.progress = sched::ProgressMode::none;
+      plan = sched::Sweep(kinds, options).plan(study, "");
     } catch (const std::runtime_error& e) {
       std::cerr << "rotorsweep: invalid study " << path << ": " << e.what() << "\n";
       return 2;
     }
-    std::cout << "ok: " << path << " is a valid rotorsweep.study/1\n";
+    std::cout << "ok: " << path << " is a valid rotorsweep.study/1: " << plan.points.size()
+              << " points";
+    if (plan.points.size() != plan.product_size) {
+      std::cout << " (" << plan.product_size - plan.points.size() << " excluded)";
+    }
+    std::cout << ", " << plan.distinct_jobs << " distinct jobs, every one a valid job\n";
     return 0;
   }
   jobs::validate_job(doc);

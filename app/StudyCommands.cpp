@@ -7,15 +7,19 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/Commands.hpp"
 #include "app/StudyJobKinds.hpp"
 #include "scheduler/Explain.hpp"
+#include "scheduler/JobKey.hpp"
+#include "scheduler/OutputSelector.hpp"
 #include "scheduler/QueryResult.hpp"
 #include "scheduler/Store.hpp"
 #include "scheduler/StoreSchema.hpp"
 #include "scheduler/Study.hpp"
+#include "scheduler/StudyExport.hpp"
 #include "scheduler/Sweep.hpp"
 #include "scheduler/SystemFacts.hpp"
 
@@ -39,9 +43,13 @@ struct RunArgs {
   std::size_t limit = 5;
 };
 
-/// Options of `status`, `query`, `export`.
+/// Options of `status`, `query`, `export`, `spec`.
 struct StoreArgs {
+  std::string target;  ///< study file or study name
   std::string db;
+  std::string meta;
+  std::uint64_t point = 0;
+  bool normalized = false;
   std::string sql;
   std::string study;
   std::string query_format = "table";
@@ -88,6 +96,49 @@ void list_failures(const sched::SweepReport& report, const std::string& view) {
   }
 }
 
+/// A reused study name with another definition: what changed, and that the old one is kept.
+void print_study_changes(const sched::Study& study, const sched::SweepPlan& plan, bool dry_run) {
+  if (plan.study_changes.empty()) return;
+  std::cout << "study " << study.name() << " is defined differently from the one stored ("
+            << plan.study_changes.size() << " change" << (plan.study_changes.size() == 1 ? "" : "s")
+            << "); " << (dry_run ? "a run keeps" : "the earlier definition is kept in")
+            << (dry_run ? " the earlier definition in" : "") << " study_history:\n";
+  constexpr std::size_t kMaxShown = 20;
+  for (std::size_t i = 0; i < plan.study_changes.size() && i < kMaxShown; ++i) {
+    std::cout << "  " << sched::difference_text(plan.study_changes[i]) << "\n";
+  }
+  if (plan.study_changes.size() > kMaxShown) {
+    std::cout << "  ... " << plan.study_changes.size() - kMaxShown
+              << " more: SELECT changes FROM study_history\n";
+  }
+}
+
+/// Warns (stderr) about each output that is NULL at every ok point: a selector that matches
+/// nothing in these results (a mode label that is never assigned, a field of another
+/// analysis). Stops at the first value found, so a healthy study costs one row per output.
+void warn_null_outputs(const sched::Study& study, const std::string& db, const std::string& view) {
+  if (study.outputs().empty()) return;
+  try {
+    sched::Store store = sched::Store::open_read_only(db);
+    const std::string v = sched::sql_identifier(view);
+    const sched::QueryResult ok =
+        sched::QueryResult::run(store.db(), "SELECT count(*) FROM " + v + " WHERE status = 'ok'");
+    const std::int64_t n = ok.rows.at(0).at(0).get<std::int64_t>();
+    if (n == 0) return;
+    for (const sched::StudyOutput& out : study.outputs()) {
+      const sched::QueryResult any = sched::QueryResult::run(
+          store.db(), "SELECT 1 FROM " + v + " WHERE status = 'ok' AND " +
+                          sched::sql_identifier(out.name) + " IS NOT NULL LIMIT 1");
+      if (!any.rows.empty()) continue;
+      std::cerr << "rotorsweep: warning: output \"" << out.name << "\" (" << out.pointer << ": "
+                << out.selector.text() << ") is NULL at every ok point (" << n
+                << "): nothing in these results matches the selector\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "rotorsweep: warning: could not check the outputs: " << e.what() << "\n";
+  }
+}
+
 int run_command(const RunArgs& args) {
   const auto study = load_study(args.study);
   if (!study) return 2;
@@ -111,8 +162,13 @@ int run_command(const RunArgs& args) {
   const sched::JobKindRegistry kinds = study_job_kinds();
   sched::Sweep sweep(kinds, options);
   sched::SweepReport report;
+  const auto print_plan = [&](const sched::SweepPlan& plan) {
+    std::cout << plan_line(*study, plan) << "\n";
+    print_study_changes(*study, plan, args.dry_run);
+    std::cout.flush();
+  };
   try {
-    report = sweep.run(*study, db);
+    report = sweep.run(*study, db, print_plan);
   } catch (const std::exception& e) {
     std::cerr << "rotorsweep: invalid input: " << e.what() << "\n";
     return 2;
@@ -121,7 +177,6 @@ int run_command(const RunArgs& args) {
     std::cerr << "rotorsweep: interrupted while expanding the study; nothing was written\n";
     return 130;
   }
-  std::cout << plan_line(*study, report.plan) << "\n";
   if (args.dry_run) {
     std::cout << "dry run: would run " << report.plan.to_run.size() << " jobs on " << report.workers
               << " workers x " << report.omp_threads << " threads; nothing was run or written\n";
@@ -143,6 +198,7 @@ int run_command(const RunArgs& args) {
   std::cout << "database: " << db << " (run " << report.run_id << "; SELECT * FROM " << view
             << ")\n";
   list_failures(report, view);
+  warn_null_outputs(*study, db, view);
   if (!report.store_error.empty()) {
     std::cerr << "rotorsweep: store error: " << report.store_error << "\n";
   }
@@ -154,7 +210,46 @@ int run_command(const RunArgs& args) {
   return report.exit_code();
 }
 
-int status_command(const StoreArgs& args) {
+/// What a study file or name given to status / query / export / spec refers to.
+struct Target {
+  std::string name;                     ///< study name ("" if only --db was given)
+  std::string db;                       ///< database
+  std::unique_ptr<sched::Study> study;  ///< the study file, when one was given
+};
+
+/// A study file (a path that exists) or a study name, and --db. The database defaults to the
+/// study's (results/<name>.sqlite). Prints why not and returns nullopt (exit 2).
+std::optional<Target> resolve_target(const StoreArgs& args, const std::string& name_option) {
+  Target t;
+  if (!args.target.empty() && std::filesystem::is_regular_file(args.target)) {
+    t.study = load_study(args.target);
+    if (!t.study) return std::nullopt;
+    t.name = t.study->name();
+  } else if (!args.target.empty()) {
+    t.name = args.target;
+  }
+  if (!name_option.empty()) {
+    if (!t.name.empty() && t.name != name_option) {
+      std::cerr << "rotorsweep: " << args.target << " is study \"" << t.name
+                << "\" but --study names \"" << name_option << "\"\n";
+      return std::nullopt;
+    }
+    t.name = name_option;
+  }
+  t.db = args.db;
+  if (t.db.empty() && !t.name.empty()) t.db = "results/" + t.name + ".sqlite";
+  if (t.db.empty()) {
+    std::cerr << "rotorsweep: give a study file or name, or --db FILE\n";
+    return std::nullopt;
+  }
+  return t;
+}
+
+int status_command(const StoreArgs& input) {
+  const std::optional<Target> target = resolve_target(input, "");
+  if (!target) return 2;
+  StoreArgs args = input;
+  args.db = target->db;
   sched::Store store = sched::Store::open_read_only(args.db);
   std::cout << "database " << args.db << " (store schema " << sched::latest_store_schema_version()
             << ", SQLite " << sqlite3_libversion() << ")\n\n";
@@ -204,7 +299,11 @@ int print_rows(const sched::QueryResult& rows, const std::string& format,
   return 0;
 }
 
-int query_command(const StoreArgs& args) {
+int query_command(const StoreArgs& input) {
+  const std::optional<Target> target = resolve_target(input, "");
+  if (!target) return 2;
+  StoreArgs args = input;
+  args.db = target->db;
   sched::Store store = sched::Store::open_read_only(args.db);  // SQLITE_OPEN_READONLY
   sched::QueryResult rows;
   try {
@@ -216,19 +315,103 @@ int query_command(const StoreArgs& args) {
   return print_rows(rows, args.query_format, args.output);
 }
 
-int export_command(const StoreArgs& args) {
-  sched::Store store = sched::Store::open_read_only(args.db);
-  const std::string view = store.study_view(args.study);
-  if (view.empty()) {
+/// Writes `text` to `path` (creating its directory); false after printing why not.
+bool write_file(const std::string& path, const std::string& text) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) {
+    std::cerr << "rotorsweep: cannot write " << path << "\n";
+    return false;
+  }
+  return true;
+}
+
+int export_command(const StoreArgs& input) {
+  const std::optional<Target> target = resolve_target(input, input.study);
+  if (!target) return 2;
+  if (target->name.empty()) {
+    std::cerr << "rotorsweep: export needs a study: a study file or name, or --study NAME\n";
+    return 2;
+  }
+  sched::Store store = sched::Store::open_read_only(target->db);
+  if (store.study_view(target->name).empty()) {
     const sched::QueryResult names =
         sched::QueryResult::run(store.db(), "SELECT group_concat(name, ', ') FROM studies");
-    std::cerr << "rotorsweep: no study \"" << args.study << "\" in " << args.db
+    std::cerr << "rotorsweep: no study \"" << target->name << "\" in " << target->db
               << " (studies: " << sched::cell_text(names.rows.at(0).at(0)) << ")\n";
     return 2;
   }
-  const sched::QueryResult rows = sched::QueryResult::run(
-      store.db(), "SELECT * FROM " + sched::sql_identifier(view) + " ORDER BY point_index");
-  return print_rows(rows, args.export_format, args.output);
+  const sched::JobKindRegistry kinds = study_job_kinds();
+  const sched::StudyTable table = sched::export_study(store, target->name, kinds);
+  nlohmann::json meta = table.meta;
+  meta["database"] = target->db;
+  meta["format"] = input.export_format;
+  const std::string text =
+      input.export_format == "json" ? sched::study_table_json(table) : table.rows.to_csv();
+  const bool to_stdout = input.output.empty() || input.output == "-";
+  if (to_stdout) {
+    std::cout << text;
+  } else if (!write_file(input.output, text)) {
+    return 2;
+  }
+  // CSV: units and descriptions in a sidecar (next to -o FILE, or --meta FILE).
+  std::string meta_path = input.meta;
+  if (meta_path.empty() && !to_stdout && input.export_format == "csv") {
+    meta_path = input.output + ".meta.json";
+  }
+  if (!meta_path.empty() && !write_file(meta_path, meta.dump(2) + "\n")) return 2;
+  return 0;
+}
+
+/// `spec`: the job of one point of a study, as the study builds it (or normalized: what is
+/// hashed and stored), with its key on stderr.
+int spec_command(const StoreArgs& input) {
+  std::unique_ptr<sched::Study> study;
+  if (std::filesystem::is_regular_file(input.target)) {
+    study = load_study(input.target);
+  } else {
+    // A study name: its stored definition (base resolved inline).
+    StoreArgs named = input;
+    const std::optional<Target> target = resolve_target(named, "");
+    if (!target) return 2;
+    sched::Store store = sched::Store::open_read_only(target->db);
+    std::optional<sched::StoredStudy> stored = store.find_study(target->name);
+    if (!stored) {
+      std::cerr << "rotorsweep: no study file or stored study \"" << input.target << "\"\n";
+      return 2;
+    }
+    stored->definition.erase("base_ref");
+    study = std::make_unique<sched::Study>(sched::Study::from_json(stored->definition, ""));
+  }
+  if (!study) return 2;
+  if (input.point >= study->product_size()) {
+    std::cerr << "rotorsweep: --point " << input.point << ": study " << study->name() << " has "
+              << study->product_size() << " points (0 to " << study->product_size() - 1 << ")\n";
+    return 2;
+  }
+  if (study->excluded(input.point)) {
+    std::cerr << "rotorsweep: --point " << input.point << " (" << study->describe(input.point)
+              << ") is excluded by the study's \"exclude\"\n";
+    return 2;
+  }
+  const nlohmann::json spec = study->spec(input.point);
+  const sched::JobKindRegistry kinds = study_job_kinds();
+  const sched::JobKind& kind = kinds.for_spec(spec);
+  nlohmann::json normalized;
+  try {
+    if (!kind.normalize_validates) kind.validate(spec);
+    normalized = kind.normalize(spec);
+  } catch (const std::exception& e) {
+    std::cerr << "rotorsweep: invalid input: point " << input.point << " ("
+              << study->describe(input.point) << "): " << e.what() << "\n";
+    return 2;
+  }
+  std::cout << (input.normalized ? normalized : spec).dump(2) << "\n";
+  std::cerr << "point " << input.point << " (" << study->describe(input.point) << "), key "
+            << sched::job_key(normalized, kind.model_version) << "\n";
+  return 0;
 }
 
 std::string value_text(const std::optional<nlohmann::json>& v) {
@@ -319,14 +502,18 @@ void add_study_commands(CLI::App& cli, int& exit_code) {
       [&exit_code, run_args] { guarded(exit_code, [&] { return run_command(*run_args); }); });
 
   auto store_args = std::make_shared<StoreArgs>();
+  const char* target_help =
+      "study file or study name (database: results/<name>.sqlite unless --db)";
   auto* status = cli.add_subcommand("status", "counts by study and status");
-  status->add_option("--db", store_args->db, "result database")->required();
+  status->add_option("STUDY", store_args->target, target_help);
+  status->add_option("--db", store_args->db, "result database");
   status->callback([&exit_code, store_args] {
     guarded(exit_code, [&] { return status_command(*store_args); });
   });
 
   auto* query = cli.add_subcommand("query", "run SQL on a database (read-only)");
-  query->add_option("--db", store_args->db, "result database")->required();
+  query->add_option("STUDY", store_args->target, target_help);
+  query->add_option("--db", store_args->db, "result database");
   query->add_option("--sql", store_args->sql, "one SQL statement")->required();
   query->add_option("--format", store_args->query_format, "table (default), csv or json")
       ->check(CLI::IsMember({"table", "csv", "json"}));
@@ -334,15 +521,31 @@ void add_study_commands(CLI::App& cli, int& exit_code) {
   query->callback(
       [&exit_code, store_args] { guarded(exit_code, [&] { return query_command(*store_args); }); });
 
-  auto* exp = cli.add_subcommand("export", "a study's axis values and outputs as a flat table");
-  exp->add_option("--db", store_args->db, "result database")->required();
-  exp->add_option("--study", store_args->study, "study name")->required();
-  exp->add_option("--format", store_args->export_format, "csv (default) or json")
+  auto* exp = cli.add_subcommand(
+      "export", "a study's axis values and outputs as a flat table, with units and descriptions");
+  exp->add_option("STUDY", store_args->target, target_help);
+  exp->add_option("--db", store_args->db, "result database");
+  exp->add_option("--study", store_args->study, "study name (when STUDY is not given)");
+  exp->add_option("--format", store_args->export_format,
+                  "csv (default; units and descriptions in FILE.meta.json) or json (all in one)")
       ->check(CLI::IsMember({"csv", "json"}));
   exp->add_option("-o,--output", store_args->output, "output file (default: stdout)");
+  exp->add_option("--meta", store_args->meta,
+                  "write the column units and descriptions here (default with -o FILE and csv: "
+                  "FILE.meta.json)");
   exp->callback([&exit_code, store_args] {
     guarded(exit_code, [&] { return export_command(*store_args); });
   });
+
+  auto* spec = cli.add_subcommand("spec", "print the job of one point of a study");
+  spec->add_option("--study", store_args->target, target_help)->required();
+  spec->add_option("--point", store_args->point, "point index (as in point_index)")->required();
+  spec->add_option("--db", store_args->db, "result database (for a study name)");
+  spec->add_flag("--normalized", store_args->normalized,
+                 "print the normalized spec (defaults filled, non-physics fields left out: what "
+                 "is hashed and stored)");
+  spec->callback(
+      [&exit_code, store_args] { guarded(exit_code, [&] { return spec_command(*store_args); }); });
 
   auto* explain =
       cli.add_subcommand("explain", "what would run, what is cached, why a point misses");

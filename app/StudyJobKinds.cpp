@@ -8,6 +8,7 @@
 
 #include "engine/core/SpecError.hpp"
 #include "engine/jobs/RunJob.hpp"
+#include "engine/jobs/SchemaValidator.hpp"
 
 namespace rotorsweep::app {
 namespace {
@@ -27,12 +28,24 @@ void check_bool(const nlohmann::json& spec, const char* name) {
 
 }  // namespace
 
+nlohmann::json normalized_engine_job(const nlohmann::json& spec) {
+  nlohmann::json out = jobs::normalize_job(spec);  // validates: schema, semantics, springs
+  for (const char* pointer : kNotPhysics) {
+    const nlohmann::json::json_pointer p(pointer);
+    if (out.contains(p)) out[p.parent_pointer()].erase(p.back());
+  }
+  return out;
+}
+
 sched::JobKind engine_job_kind() {
   sched::JobKind k;
   k.name = "rotorsweep.job/1";
   k.model_version = jobs::model_version();
   k.validate = [](const nlohmann::json& spec) { jobs::validate_job(spec); };
-  k.normalize = [](const nlohmann::json& spec) { return jobs::normalize_job(spec); };
+  k.normalize = [](const nlohmann::json& spec) { return normalized_engine_job(spec); };
+  k.normalize_validates = true;  // normalize_job calls validate_job: once per point
+  k.spec_schema = nlohmann::json::parse(jobs::schema_text(jobs::SchemaKind::kJob));
+  k.result_schema = nlohmann::json::parse(jobs::schema_text(jobs::SchemaKind::kResult));
   k.run = [](const nlohmann::json& spec, int omp_threads) {
     jobs::RunOptions options;
     options.omp_threads = omp_threads;

@@ -6,8 +6,17 @@
 
 namespace rotorsweep::app {
 
+/// Members of a rotorsweep.job/1 spec that the job schema documents as not physics: they are
+/// checked like any field, then left out of the normalized spec, so they are not part of the
+/// job key (relabelling a study, or giving a job another thread count, recomputes nothing).
+inline constexpr const char* kNotPhysics[] = {"/label", "/notes", "/numerics/threads"};
+
+/// normalize_job(spec) without the kNotPhysics members: what the store hashes and keeps.
+/// Throws rotorsweep::SpecError like validate_job.
+nlohmann::json normalized_engine_job(const nlohmann::json& spec);
+
 /// The physics engine as job kind "rotorsweep.job/1" (validate_job, normalize_job, run_job,
-/// engine_info, model_version from engine/jobs/RunJob.hpp).
+/// engine_info, model_version from engine/jobs/RunJob.hpp; the job and result schemas).
 sched::JobKind engine_job_kind();
 
 /// Test-only kind "rotorsweep.testjob/1", used by the subprocess tests and the whole-process

@@ -31,6 +31,22 @@ void append_double(double v, std::string& out) {
   out.append(buf, r.ptr);
 }
 
+/// A JSON string literal as nlohmann::json::dump() writes it. Plain printable ASCII (the
+/// common case: member names, enum values) is copied between quotes; anything else (escapes,
+/// UTF-8, which dump() validates) goes through dump() itself, so the text is identical.
+void append_string(const std::string& text, std::string& out) {
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte >= 0x80 || c == '"' || c == '\\') {
+      out += nlohmann::json(text).dump();
+      return;
+    }
+  }
+  out.push_back('"');
+  out += text;
+  out.push_back('"');
+}
+
 }  // namespace
 
 std::string canonical_number(const nlohmann::json& number) {
@@ -45,10 +61,11 @@ void append_canonical_json(const nlohmann::json& value, std::string& out) {
     case value_t::object: {
       out.push_back('{');
       bool first = true;
-      for (const auto& [name, member] : value.items()) {  // std::map: sorted by bytes
+      // std::map: members sorted by bytes.
+      for (const auto& [name, member] : value.get_ref<const nlohmann::json::object_t&>()) {
         if (!first) out.push_back(',');
         first = false;
-        out += nlohmann::json(name).dump();
+        append_string(name, out);
         out.push_back(':');
         append_canonical_json(member, out);
       }
@@ -83,7 +100,16 @@ void append_canonical_json(const nlohmann::json& value, std::string& out) {
       return;
     case value_t::discarded:
       throw std::invalid_argument("canonical JSON: discarded value");
-    default:  // null, boolean, string, binary
+    case value_t::string:
+      append_string(value.get_ref<const std::string&>(), out);
+      return;
+    case value_t::boolean:
+      out += value.get<bool>() ? "true" : "false";
+      return;
+    case value_t::null:
+      out += "null";
+      return;
+    default:  // binary
       out += value.dump();
       return;
   }
@@ -91,7 +117,7 @@ void append_canonical_json(const nlohmann::json& value, std::string& out) {
 
 std::string canonical_json(const nlohmann::json& value) {
   std::string out;
-  out.reserve(256);
+  out.reserve(2048);
   append_canonical_json(value, out);
   return out;
 }

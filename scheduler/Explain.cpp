@@ -12,41 +12,6 @@
 #include "scheduler/Sha256.hpp"
 
 namespace rotorsweep::sched {
-namespace {
-
-std::string escape(const std::string& token) { return escape_pointer_token(token); }
-
-void diff(const nlohmann::json& a, const nlohmann::json& b, const std::string& at,
-          std::vector<SpecDifference>& out) {
-  if (a.is_object() && b.is_object()) {
-    for (const auto& [name, value] : a.items()) {
-      const auto it = b.find(name);
-      if (it == b.end()) {
-        out.push_back({at + "/" + escape(name), value, std::nullopt});
-      } else {
-        diff(value, *it, at + "/" + escape(name), out);
-      }
-    }
-    for (const auto& [name, value] : b.items()) {
-      if (!a.contains(name)) out.push_back({at + "/" + escape(name), std::nullopt, value});
-    }
-    return;
-  }
-  if (a.is_array() && b.is_array() && a.size() == b.size()) {
-    for (std::size_t i = 0; i < a.size(); ++i) diff(a[i], b[i], at + "/" + std::to_string(i), out);
-    return;
-  }
-  if (canonical_json(a) != canonical_json(b)) out.push_back({at.empty() ? "/" : at, a, b});
-}
-
-}  // namespace
-
-std::vector<SpecDifference> spec_differences(const nlohmann::json& from, const nlohmann::json& to) {
-  std::vector<SpecDifference> out;
-  diff(from, to, "", out);
-  return out;
-}
-
 StudyExplanation explain_study(const Sweep& sweep, const JobKindRegistry& kinds, const Study& study,
                                const std::string& db_path, std::size_t max_points,
                                std::size_t max_candidates) {

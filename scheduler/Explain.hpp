@@ -10,19 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "scheduler/SpecDifference.hpp"
 #include "scheduler/Sweep.hpp"
 
 namespace rotorsweep::sched {
-
-/// One differing leaf (or array of different length) between two specs.
-struct SpecDifference {
-  std::string pointer;                 ///< JSON pointer, e.g. "/condition/advance_ratio"
-  std::optional<nlohmann::json> from;  ///< value in the cached spec (absent: nullopt)
-  std::optional<nlohmann::json> to;    ///< value in the wanted spec (absent: nullopt)
-};
-
-/// Leaf-by-leaf differences; numbers compare by value (1 == 1.0).
-std::vector<SpecDifference> spec_differences(const nlohmann::json& from, const nlohmann::json& to);
 
 /// The explanation of one point that is not cached ok.
 struct PointExplanation {

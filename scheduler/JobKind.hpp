@@ -21,6 +21,9 @@ struct JobKind {
   /// The spec with defaults filled in: this is what is hashed and stored. May throw like
   /// validate. Must be deterministic.
   std::function<nlohmann::json(const nlohmann::json&)> normalize;
+  /// True when normalize() performs every check of validate() (throwing like it): the
+  /// scheduler then calls normalize() alone, so that each point is validated once.
+  bool normalize_validates = false;
   /// Runs one normalized spec with `omp_threads` threads inside; returns the result JSON
   /// ("status": "ok" | "failed", "error", "summary" {..., "wall_s"}, physics blocks). Any
   /// exception means the job failed with the exception's message. Must be reentrant: several
@@ -30,6 +33,11 @@ struct JobKind {
   /// git_commit, git_dirty, compiler, cxx_flags, build_type, libraries {...}). Missing
   /// members are filled from the scheduler's own build facts.
   nlohmann::json info = nlohmann::json::object();
+  /// JSON Schema of the specs (null: unknown). Gives axis columns their descriptions.
+  nlohmann::json spec_schema;
+  /// JSON Schema of the results (null: unknown). Output selectors of a study are checked
+  /// against it, and exports take each output's description and unit from it.
+  nlohmann::json result_schema;
 };
 
 }  // namespace rotorsweep::sched

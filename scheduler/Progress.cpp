@@ -44,9 +44,14 @@ std::string Progress::format(std::uint64_t done, std::uint64_t failed, double el
   const double rate = elapsed_s > 0 ? static_cast<double>(done) / elapsed_s : 0.0;
   const double pct =
       total_ ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0;
-  const std::string eta =
-      done >= total_ ? "0:00"
-                     : (rate > 0 ? clock_text(static_cast<double>(total_ - done) / rate) : "?");
+  std::string eta = "?";
+  if (done >= total_) {
+    eta = "0:00";
+  } else if (eta_ != nullptr) {
+    if (const std::optional<double> left = eta_->eta_s(elapsed_s)) eta = clock_text(*left);
+  } else if (rate > 0) {
+    eta = clock_text(static_cast<double>(total_ - done) / rate);
+  }
   char buf[256];
   if (mode_ == ProgressMode::bar) {
     constexpr int kWidth = 30;

@@ -7,6 +7,8 @@
 #include <ostream>
 #include <string>
 
+#include "scheduler/CostEta.hpp"
+
 namespace rotorsweep::sched {
 
 /// --progress values.
@@ -34,6 +36,10 @@ class Progress {
   /// Final state (ends the bar's line).
   void finish(std::uint64_t done, std::uint64_t failed);
 
+  /// Takes the ETA from `eta` (weighted by the cost of finished jobs) instead of the job
+  /// count rate; `eta` must outlive this object.
+  void use_cost_eta(const CostEta& eta) { eta_ = &eta; }
+
   /// The effective mode (automatic resolved).
   ProgressMode mode() const { return mode_; }
 
@@ -51,6 +57,7 @@ class Progress {
   std::chrono::steady_clock::time_point last_draw_;
   std::uint64_t last_done_ = ~std::uint64_t{0};
   bool drawn_ = false;
+  const CostEta* eta_ = nullptr;
 };
 
 }  // namespace rotorsweep::sched

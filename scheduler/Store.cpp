@@ -7,6 +7,7 @@
 #include "rotorsweep/BuildInfo.hpp"
 #include "scheduler/CanonicalJson.hpp"
 #include "scheduler/Sha256.hpp"
+#include "scheduler/SpecDifference.hpp"
 #include "scheduler/StoreSchema.hpp"
 #include "scheduler/SystemFacts.hpp"
 
@@ -162,6 +163,7 @@ std::int64_t Store::save_study(const Study& study, const std::vector<PointKey>& 
       view = st.column_text(3);
     }
   }
+  if (study_id != 0 && old_hash != study.hash()) keep_definition(study, study_id, now, run_id);
   if (study_id != 0 && old_hash == study.hash() && old_points_hash == points_hash) {
     Statement st =
         db_->prepare("UPDATE studies SET last_run_id = ?, updated_at = ? WHERE study_id = ?");
@@ -215,6 +217,60 @@ std::int64_t Store::save_study(const Study& study, const std::vector<PointKey>& 
   db_->exec("DROP VIEW IF EXISTS " + sql_identifier(view));
   db_->exec(study_view_sql(study, study_id, view));
   return study_id;
+}
+
+void Store::keep_definition(const Study& study, std::int64_t study_id, const std::string& now,
+                            std::int64_t run_id) {
+  Statement old = db_->prepare(
+      "SELECT s.description, s.definition, s.definition_hash, s.points_hash, s.num_points, "
+      "COALESCE((SELECT max(h.replaced_at) FROM study_history h WHERE h.study_id = s.study_id), "
+      "s.created_at), s.last_run_id FROM studies s WHERE s.study_id = ?");
+  old.bind(1, study_id);
+  if (!old.step()) return;
+  nlohmann::json changes = nlohmann::json::array();
+  for (const SpecDifference& d :
+       spec_differences(nlohmann::json::parse(old.column_text(1)), study.definition())) {
+    changes.push_back({{"path", d.pointer},
+                       {"old", d.from ? *d.from : nlohmann::json()},
+                       {"new", d.to ? *d.to : nlohmann::json()},
+                       {"old_absent", !d.from.has_value()},
+                       {"new_absent", !d.to.has_value()}});
+  }
+  Statement ins = db_->prepare(
+      "INSERT INTO study_history(study_id, name, description, definition, definition_hash, "
+      "points_hash, num_points, defined_at, replaced_at, last_run_id, replaced_by_run_id, "
+      "changes) VALUES(?,?,?,?,?,?,?,?,?,?,?,?)");
+  ins.bind(1, study_id).bind(2, study.name());
+  if (old.column_type(0) == SQLITE_NULL) {
+    ins.bind_null(3);
+  } else {
+    ins.bind(3, old.column_text(0));
+  }
+  ins.bind(4, old.column_text(1)).bind(5, old.column_text(2)).bind(6, old.column_text(3));
+  ins.bind(7, old.column_int(4)).bind(8, old.column_text(5)).bind(9, now);
+  if (old.column_type(6) == SQLITE_NULL) {
+    ins.bind_null(10);
+  } else {
+    ins.bind(10, old.column_int(6));
+  }
+  bind_id_or_null(ins, 11, run_id);
+  ins.bind(12, changes.dump()).run();
+}
+
+std::optional<StoredStudy> Store::find_study(const std::string& name) {
+  Statement st = db_->prepare(
+      "SELECT study_id, definition, definition_hash, view_name, last_run_id, updated_at FROM "
+      "studies WHERE name = ?");
+  st.bind(1, name);
+  if (!st.step()) return std::nullopt;
+  StoredStudy out;
+  out.study_id = st.column_int(0);
+  out.definition = nlohmann::json::parse(st.column_text(1));
+  out.definition_hash = st.column_text(2);
+  out.view_name = st.column_text(3);
+  out.last_run_id = st.column_type(4) == SQLITE_NULL ? 0 : st.column_int(4);
+  out.updated_at = st.column_text(5);
+  return out;
 }
 
 bool Store::record_job(const JobRecord& r, bool force) {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,16 @@ struct CachedJob {
   int attempts = 0;
 };
 
+/// A study as the store holds it.
+struct StoredStudy {
+  std::int64_t study_id = 0;
+  nlohmann::json definition;  ///< base resolved inline, plus "base_ref"
+  std::string definition_hash;
+  std::string view_name;
+  std::int64_t last_run_id = 0;
+  std::string updated_at;
+};
+
 /// One connection to a store plus its prepared statements.
 class Store {
  public:
@@ -78,13 +89,18 @@ class Store {
   void finish_run(std::int64_t run_id, const RunOutcome& outcome);
 
   /// Creates or updates a study, its points (rewritten only when the definition or the keys
-  /// changed) and its view; returns the study id.
+  /// changed) and its view; returns the study id. A changed definition does not replace the
+  /// stored one silently: the stored one moves to study_history with the JSON paths that
+  /// changed (old -> new).
   std::int64_t save_study(const Study& study, const std::vector<PointKey>& points,
                           const std::string& points_hash, std::int64_t run_id);
 
   /// Writes a finished job: jobs row, result and provenance, all or nothing inside the open
   /// transaction. An ok job is left untouched unless `force`; returns false then.
   bool record_job(const JobRecord& record, bool force);
+
+  /// The stored study of this name, if any.
+  std::optional<StoredStudy> find_study(const std::string& name);
 
   /// The job's state, if the store has it.
   std::optional<CachedJob> find_job(const std::string& key);
@@ -112,6 +128,9 @@ class Store {
   /// The builds row of the record's build facts, found or inserted once per distinct set
   /// (then remembered until a rollback, which may have undone the insert).
   std::int64_t build_id(const JobRecord& record);
+  /// Copies the stored definition of `study_id` into study_history before `study` replaces it.
+  void keep_definition(const Study& study, std::int64_t study_id, const std::string& now,
+                       std::int64_t run_id);
 
   std::unique_ptr<Database> db_;
   bool in_transaction_ = false;

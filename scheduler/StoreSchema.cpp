@@ -214,9 +214,32 @@ LEFT JOIN jobs j ON j.job_key = sp.job_key
 LEFT JOIN job_provenance p ON p.job_id = j.job_id;
 )sql";
 
-constexpr std::array<Migration, 2> kMigrations = {{
+// Version 3: a study whose definition changes keeps the earlier ones. `studies` holds the
+// current definition as before; each definition it replaces moves here with the JSON paths
+// that changed. Existing stores have no history yet (their studies keep their current row).
+constexpr const char* kVersion3 = R"sql(
+CREATE TABLE study_history (         -- earlier definitions of a study, oldest first
+  history_id      INTEGER PRIMARY KEY,
+  study_id        INTEGER NOT NULL REFERENCES studies(study_id) ON DELETE CASCADE,
+  name            TEXT NOT NULL,     -- studies.name
+  description     TEXT,
+  definition      TEXT NOT NULL,     -- the replaced study JSON, base resolved inline
+  definition_hash TEXT NOT NULL,
+  points_hash     TEXT NOT NULL,     -- its point keys when it was replaced
+  num_points      INTEGER NOT NULL,
+  defined_at      TEXT NOT NULL,     -- ISO 8601 UTC: when this definition was first stored
+  replaced_at     TEXT NOT NULL,     -- when the next one replaced it
+  last_run_id     INTEGER REFERENCES runs(run_id),  -- the last run under this definition
+  replaced_by_run_id INTEGER REFERENCES runs(run_id),
+  changes         TEXT NOT NULL      -- JSON [{path, old, new}]: this definition -> the next
+);
+CREATE INDEX study_history_by_study ON study_history(study_id, history_id);
+)sql";
+
+constexpr std::array<Migration, 3> kMigrations = {{
     {1, "initial store: runs, studies, study_points, jobs, results, provenance", kVersion1},
     {2, "build facts once per build: builds, job_provenance, provenance as a view", kVersion2},
+    {3, "study history: earlier definitions of a study with the paths that changed", kVersion3},
 }};
 
 int user_version(Database& db) {

@@ -229,7 +229,7 @@ Study Study::from_json(const nlohmann::json& document, const std::string& study_
     }
     if (!output_names.insert(name).second) fail(pointer, "output \"" + name + "\" defined twice");
     try {
-      s.outputs_.push_back({name, OutputSelector(selector)});
+      s.outputs_.push_back({name, OutputSelector(selector), pointer});
     } catch (const std::invalid_argument& e) {
       fail(pointer, e.what());
     }

@@ -24,6 +24,7 @@ namespace rotorsweep::sched {
 struct StudyOutput {
   std::string name;         ///< column name
   OutputSelector selector;  ///< what it picks from the result
+  std::string pointer;      ///< JSON pointer of the selector in the study file, for messages
 };
 
 /// A study, validated and with its base job resolved.

@@ -14,8 +14,10 @@
 
 #include "rotorsweep/BuildInfo.hpp"
 #include "scheduler/CanonicalJson.hpp"
+#include "scheduler/CostEta.hpp"
 #include "scheduler/Interrupt.hpp"
 #include "scheduler/JobKey.hpp"
+#include "scheduler/SchemaPath.hpp"
 #include "scheduler/Sha256.hpp"
 #include "scheduler/StoreSchema.hpp"
 #include "scheduler/StoreWriter.hpp"
@@ -77,6 +79,33 @@ Outcome run_once(const JobKind& kind, const nlohmann::json& spec, int omp_thread
   return out;
 }
 
+/// Every output selector must be able to match a result of every kind met that has a result
+/// schema; throws "<selector pointer>: ..." otherwise. Fills `names` with the kinds met.
+void check_selectors(const Study& study, const std::vector<std::vector<const JobKind*>>& met,
+                     std::vector<std::string>& names) {
+  std::vector<const JobKind*> kinds;
+  for (const auto& part : met) {
+    for (const JobKind* k : part) {
+      if (std::find(kinds.begin(), kinds.end(), k) == kinds.end()) kinds.push_back(k);
+    }
+  }
+  for (const JobKind* k : kinds) names.push_back(k->name);
+  std::sort(names.begin(), names.end());
+  std::sort(kinds.begin(), kinds.end(),
+            [](const JobKind* a, const JobKind* b) { return a->name < b->name; });
+  for (const StudyOutput& out : study.outputs()) {
+    for (const JobKind* k : kinds) {
+      if (k->result_schema.is_null()) continue;
+      const SchemaField field = schema_field(k->result_schema, out.selector);
+      if (!field.possible) {
+        throw std::runtime_error(out.pointer + ": output \"" + out.name + "\" (" +
+                                 out.selector.text() + ") can never have a value in a " + k->name +
+                                 " result: " + field.problem);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int SweepReport::exit_code() const {
@@ -129,8 +158,10 @@ SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
   std::mutex error_mutex;
   std::string error_message;
   std::vector<std::vector<PointKey>> found(static_cast<std::size_t>(std::max(workers, 1)));
+  std::vector<std::vector<const JobKind*>> kinds_met(found.size());
   const auto expand = [&](std::size_t slot) {
     std::vector<PointKey>& out = found[slot];
+    std::vector<const JobKind*>& met = kinds_met[slot];
     while (true) {
       const std::uint64_t start = kPlanChunk * next_chunk.fetch_add(1);
       if (start >= plan.product_size || start > first_error.load()) return;
@@ -144,8 +175,9 @@ SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
         try {
           const nlohmann::json spec = study.spec(i);
           const JobKind& kind = kinds_.for_spec(spec);
-          kind.validate(spec);
+          if (!kind.normalize_validates) kind.validate(spec);
           out.push_back({i, job_key(kind.normalize(spec), kind.model_version)});
+          if (std::find(met.begin(), met.end(), &kind) == met.end()) met.push_back(&kind);
         } catch (const std::exception& e) {
           std::lock_guard<std::mutex> lock(error_mutex);
           if (i < first_error.load()) {
@@ -166,6 +198,7 @@ SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
   }
   if (!error_message.empty()) throw std::runtime_error(error_message);
   if (interrupted) throw PlanInterrupted{};
+  check_selectors(study, kinds_met, plan.kinds);
   for (auto& part : found) {
     plan.points.insert(plan.points.end(), std::make_move_iterator(part.begin()),
                        std::make_move_iterator(part.end()));
@@ -197,6 +230,14 @@ SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
     version.step();
     if (version.column_int(0) > 0) store = std::make_unique<Store>(Store::open_read_only(db_path));
   }
+  if (store) {
+    if (const std::optional<StoredStudy> stored = store->find_study(study.name())) {
+      plan.study_stored = true;
+      if (stored->definition_hash != study.hash()) {
+        plan.study_changes = spec_differences(stored->definition, study.definition());
+      }
+    }
+  }
   for (std::size_t p : distinct) {
     const PointKey& point = plan.points[p];
     std::optional<CachedJob> cached = store ? store->find_job(point.key) : std::nullopt;
@@ -217,7 +258,8 @@ SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
   return plan;
 }
 
-SweepReport Sweep::run(const Study& study, const std::string& db_path) {
+SweepReport Sweep::run(const Study& study, const std::string& db_path,
+                       const PlanCallback& on_plan) {
   const auto t0 = std::chrono::steady_clock::now();
   InterruptGuard guard;
   SweepReport report;
@@ -229,6 +271,7 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
     return report;
   }
   SweepPlan& plan = report.plan;
+  if (on_plan) on_plan(plan);
   std::unordered_map<std::string, std::uint64_t> first_index;  // key -> first point index
   for (const PointKey& p : plan.points) first_index.emplace(p.key, p.index);
   std::unordered_map<std::string, bool> will_run;
@@ -261,6 +304,23 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
   for (const std::string& name : kinds_.names()) {
     facts[name] = EngineFacts::from_info(engine_info(*kinds_.find(name)));
   }
+
+  // Cost classes for the ETA: one per kind and analysis of the jobs to run.
+  std::vector<std::size_t> cost_class(plan.to_run.size());
+  std::vector<std::uint64_t> class_jobs;
+  if (options_.progress != ProgressMode::none) {
+    std::map<std::string, std::size_t> classes;
+    for (std::size_t i = 0; i < plan.to_run.size(); ++i) {
+      const nlohmann::json spec = study.spec(plan.to_run[i].index);
+      const std::string name = spec.value("schema", std::string()) + " " +
+                               (spec.contains("analysis") ? spec["analysis"].dump() : "");
+      const auto [it, added] = classes.emplace(name, classes.size());
+      if (added) class_jobs.push_back(0);
+      cost_class[i] = it->second;
+      ++class_jobs[it->second];
+    }
+  }
+  CostEta eta(class_jobs);
 
   std::atomic<std::size_t> next{0};
   std::atomic<std::uint64_t> done{0};
@@ -326,6 +386,8 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
         summary->erase(wall);
       }
     }
+    // The job key travels with the result (the kind cannot know it: the scheduler makes it).
+    outcome.result["spec_key"] = point.key;
     record.status = outcome.status;
     record.error = outcome.error;
     record.result = outcome.result.dump();
@@ -351,6 +413,7 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
                             record.error, false});
         ++failed;
       }
+      if (!class_jobs.empty()) eta.finished(cost_class[i], record.wall_s);
       if (!record.kind.empty()) writer.submit(std::move(record));
       ++done;  // the progress loop polls; no wake-up per job
     }
@@ -366,6 +429,7 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path) {
   if (pool_size > 0) {
     Progress progress(options_.progress, options_.progress_out ? *options_.progress_out : std::cerr,
                       plan.to_run.size(), options_.progress_is_terminal, options_.plain_interval);
+    progress.use_cost_eta(eta);
     {
       std::unique_lock<std::mutex> lock(mutex);
       while (running_workers.load() > 0) {

@@ -4,6 +4,7 @@
 /// are missing on a pool of worker threads while one writer thread stores their results.
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 
 #include "scheduler/JobKindRegistry.hpp"
 #include "scheduler/Progress.hpp"
+#include "scheduler/SpecDifference.hpp"
 #include "scheduler/Store.hpp"
 #include "scheduler/Study.hpp"
 
@@ -34,17 +36,26 @@ struct SweepOptions {
   std::string user_tag;      ///< recorded in runs
 };
 
+struct SweepPlan;
+
+/// Called by Sweep::run once the plan is made, before anything runs (the command line prints
+/// the plan line there).
+using PlanCallback = std::function<void(const SweepPlan&)>;
+
 /// What a sweep will do, before anything is written.
 struct SweepPlan {
-  std::uint64_t product_size = 0;           ///< points of the full product
-  std::vector<PointKey> points;             ///< the points after excludes, in index order
-  std::string points_hash;                  ///< SHA-256 over "index key\n" of all points
-  std::uint64_t distinct_jobs = 0;          ///< distinct keys among the points
-  std::uint64_t cached_ok = 0;              ///< distinct jobs stored ok (reused unless forced)
-  std::uint64_t cached_failed = 0;          ///< distinct jobs stored failed or timed out
-  std::uint64_t new_jobs = 0;               ///< distinct jobs not in the store
-  std::vector<PointKey> to_run;             ///< distinct jobs to run (first point of each key)
-  std::map<std::string, CachedJob> stored;  ///< store state of the keys not new
+  std::uint64_t product_size = 0;             ///< points of the full product
+  std::vector<PointKey> points;               ///< the points after excludes, in index order
+  std::string points_hash;                    ///< SHA-256 over "index key\n" of all points
+  std::uint64_t distinct_jobs = 0;            ///< distinct keys among the points
+  std::uint64_t cached_ok = 0;                ///< distinct jobs stored ok (reused unless forced)
+  std::uint64_t cached_failed = 0;            ///< distinct jobs stored failed or timed out
+  std::uint64_t new_jobs = 0;                 ///< distinct jobs not in the store
+  std::vector<PointKey> to_run;               ///< distinct jobs to run (first point of each key)
+  std::map<std::string, CachedJob> stored;    ///< store state of the keys not new
+  std::vector<std::string> kinds;             ///< job kinds of the points, sorted
+  bool study_stored = false;                  ///< the store has a study of this name
+  std::vector<SpecDifference> study_changes;  ///< stored definition -> this one
 };
 
 /// A job that is not ok at the end of a sweep.
@@ -80,17 +91,20 @@ class Sweep {
  public:
   Sweep(const JobKindRegistry& kinds, SweepOptions options);
 
-  /// Expands the study, validates and normalizes every point (in parallel), computes keys and
-  /// looks them up in `db_path` (if the file exists; read-only). Throws std::runtime_error
-  /// "point N (label=value, ...): <pointer>: <message>" for the lowest invalid point; nothing
-  /// is written.
+  /// Expands the study, validates and normalizes every point (in parallel; once per point:
+  /// normalize() alone for kinds whose normalize validates), computes keys, checks every
+  /// output selector against the result schema of each kind met, and looks the keys up in
+  /// `db_path` (if the file exists; read-only), with the stored definition of the study.
+  /// Throws std::runtime_error "point N (label=value, ...): <pointer>: <message>" for the
+  /// lowest invalid point, "<pointer of the selector>: ..." for a selector no result can
+  /// match; nothing is written.
   SweepPlan plan(const Study& study, const std::string& db_path) const;
 
   /// Plans, then (unless dry_run) records the run and the study, runs the missing jobs and
   /// stores each result with its provenance as it finishes. Honours SIGINT/SIGTERM (see
   /// Interrupt.hpp). Throws like plan() for invalid input, std::runtime_error if the store
   /// cannot be opened.
-  SweepReport run(const Study& study, const std::string& db_path);
+  SweepReport run(const Study& study, const std::string& db_path, const PlanCallback& on_plan = {});
 
   /// Workers and OpenMP threads per job that a sweep uses: threads = max(1, cores / workers).
   std::pair<int, int> threads() const;

@@ -130,7 +130,7 @@ TEST(StudyCli, ExportWritesAxisValuesAndOutputs) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "point_index,x,m1_sigma,value,status,error,job_key");
   EXPECT_TRUE(contains(csv, "\n2,2,-2,4,ok,,")) << csv;
   const auto json = w.run({"export", "--db", db, "--study", "e", "--format", "json"});
-  EXPECT_EQ(nlohmann::json::parse(json.out).size(), 3u);
+  EXPECT_EQ(nlohmann::json::parse(json.out).at("rows").size(), 3u);  // with its study's facts
   EXPECT_EQ(w.run({"export", "--db", db, "--study", "nope"}).code, 2);
 }
 

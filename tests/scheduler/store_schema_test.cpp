@@ -104,8 +104,9 @@ TEST(StoreSchema, Version1StoreMigratesWithItsProvenanceIntact) {
   { Store store = Store::open_for_writing(path); }  // migrates
 
   Database db(path, Database::Mode::read_only);
-  EXPECT_EQ(query_int(path, "PRAGMA user_version"), 2);
-  EXPECT_EQ(query_int(path, "SELECT count(*) FROM schema_migrations"), 2);
+  EXPECT_EQ(query_int(path, "PRAGMA user_version"), latest_store_schema_version());
+  EXPECT_EQ(query_int(path, "SELECT count(*) FROM schema_migrations"),
+            latest_store_schema_version());
   EXPECT_EQ(query_text(path, "SELECT type FROM sqlite_schema WHERE name = 'provenance'"), "view");
   // Same column names in the same order, same values with the same types.
   EXPECT_EQ(rows_of(db, all), before);
