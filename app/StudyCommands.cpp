@@ -121,15 +121,20 @@ void warn_null_outputs(const sched::Study& study, const std::string& db, const s
   try {
     sched::Store store = sched::Store::open_read_only(db);
     const std::string v = sched::sql_identifier(view);
-    const sched::QueryResult ok =
-        sched::QueryResult::run(store.db(), "SELECT count(*) FROM " + v + " WHERE status = 'ok'");
-    const std::int64_t n = ok.rows.at(0).at(0).get<std::int64_t>();
-    if (n == 0) return;
+    std::int64_t n = -1;  // ok points, counted only when an output has no value
     for (const sched::StudyOutput& out : study.outputs()) {
       const sched::QueryResult any = sched::QueryResult::run(
           store.db(), "SELECT 1 FROM " + v + " WHERE status = 'ok' AND " +
                           sched::sql_identifier(out.name) + " IS NOT NULL LIMIT 1");
       if (!any.rows.empty()) continue;
+      if (n < 0) {
+        n = sched::QueryResult::run(store.db(),
+                                    "SELECT count(*) FROM " + v + " WHERE status = 'ok'")
+                .rows.at(0)
+                .at(0)
+                .get<std::int64_t>();
+      }
+      if (n == 0) return;
       std::cerr << "rotorsweep: warning: output \"" << out.name << "\" (" << out.pointer << ": "
                 << out.selector.text() << ") is NULL at every ok point (" << n
                 << "): nothing in these results matches the selector\n";

@@ -3,11 +3,14 @@
 /// speed-up of two workers on CPU-bound jobs, and the end-to-end re-run of a 10,000-point
 /// all-cached study (whole-process timing of the rotorsweep binary).
 ///
-/// Targets: overhead <= 50 us per job; 2 workers >= 1.8x 1 worker; cached re-run <= 2 s.
+/// Targets: overhead <= 50 us per job; 2 workers >= 1.8x 1 worker; cached re-run <= 2 s
+/// (test job kind) and <= 0.3 s (engine jobs, idle machine).
 
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
+#include <sys/times.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -178,6 +181,46 @@ void BM_CachedRerun10kWholeProcess(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 10000);
 }
 BENCHMARK(BM_CachedRerun10kWholeProcess)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+
+/// The same for ENGINE jobs (rotorsweep.job/1, hover flap damping: cheap to compute once):
+/// every point is expanded, validated as a job (schema, semantics, spring sizing), normalized,
+/// keyed and looked up. Target: <= 0.3 s on an idle machine. The first run (10,000 engine
+/// jobs, about 10 s on two idle cores) is not timed. Counters: CPU seconds of the child
+/// processes per re-run (user + system), which a loaded machine changes much less than the
+/// wall time.
+void BM_CachedEngineRerun10kWholeProcess(benchmark::State& state) {
+  const auto dir = temp_dir();
+  const std::string base =
+      std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/hover_flap_damping.job.json";
+  const std::string study = (dir / "cached_engine.json").string();
+  std::ofstream(study) << R"({"schema":"rotorsweep.study/1","name":"cachedengine10k",
+    "base":{"$ref":")" << base
+                       << R"("},
+    "axes":[{"path":"/rotor/lock_number","range":{"start":1,"stop":12.88,"num":100}},
+            {"path":"/rotor/blade/flap_frequency_per_rev","range":{"start":1,"stop":1.198,"num":100}}],
+    "outputs":{"flap_sigma":"/damping/modes/label=flap1/sigma"}})";
+  const std::string db = (dir / "cached_engine.sqlite").string();
+  const std::string command = std::string(ROTORSWEEP_EXE) + " run " + study + " --db " + db +
+                              " --progress none > /dev/null 2>&1";
+  if (std::system(command.c_str()) != 0) state.SkipWithError("first run failed");
+  double cpu = 0;
+  for (auto _ : state) {
+    struct tms t0 {};
+    struct tms t1 {};
+    ::times(&t0);
+    if (std::system(command.c_str()) != 0) state.SkipWithError("cached re-run failed");
+    ::times(&t1);
+    cpu += static_cast<double>((t1.tms_cutime + t1.tms_cstime) - (t0.tms_cutime + t0.tms_cstime)) /
+           static_cast<double>(::sysconf(_SC_CLK_TCK));
+  }
+  std::filesystem::remove_all(dir);
+  state.counters["child_cpu_s"] = cpu / static_cast<double>(state.iterations());
+  state.SetItemsProcessed(state.iterations() * 10000);
+}
+BENCHMARK(BM_CachedEngineRerun10kWholeProcess)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);
