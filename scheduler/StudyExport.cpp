@@ -96,10 +96,21 @@ StudyTable export_study(Store& store, const std::string& name, const JobKindRegi
         {a.at("label").get<std::string>(), "axis", path, f.unit, f.description, type});
   }
   for (const nlohmann::json& o : outputs) {
+    const std::string name = o.at("name").get<std::string>();
     const std::string selector = o.at("select").get<std::string>();
     const SchemaField f = describe(result_schema, selector);
-    view_columns.push_back({o.at("name").get<std::string>(), "output", selector, f.unit,
-                            f.description, single_type(f)});
+    // The study's own words for an output ([{name, select, description}]) come first.
+    std::string text = f.description;
+    if (const auto list = definition.find("outputs");
+        list != definition.end() && list->is_array()) {
+      for (const nlohmann::json& d : *list) {
+        if (d.value("name", std::string()) == name && d.contains("description")) {
+          text = d["description"].get<std::string>() +
+                 (f.description.empty() ? "" : " (" + f.description + ")");
+        }
+      }
+    }
+    view_columns.push_back({name, "output", selector, f.unit, text, single_type(f)});
   }
   view_columns.push_back({"status", "status", "", "",
                           "Job state: ok, failed, timeout or "
@@ -142,9 +153,7 @@ StudyTable export_study(Store& store, const std::string& name, const JobKindRegi
   StudyTable out;
   for (std::size_t c = 0; c < view_columns.size(); ++c) {
     if (width[c] == 0) {
-      ExportColumn col = view_columns[c];
-      if (col.type == "boolean") col.type = "boolean";
-      out.columns.push_back(col);
+      out.columns.push_back(view_columns[c]);
       continue;
     }
     for (std::size_t k = 0; k < width[c]; ++k) {

@@ -156,7 +156,8 @@ TEST(StudyChecksCli, ExportCarriesUnitsDescriptionsBooleansArraysAndProvenance) 
   Workdir w;
   const std::string study = w.write(
       "e.json", engine_study("exp",
-                             R"([{"name":"flap_sigma","select":"/damping/modes/label=flap1/sigma"},
+                             R"([{"name":"flap_sigma","select":"/damping/modes/label=flap1/sigma",
+           "description":"Flap damping"},
           {"name":"tip_flap","select":"/response/tip/flap"},
           {"name":"key","select":"/spec_key"}])"));
   const std::string db = w.path("e.sqlite");
@@ -176,7 +177,12 @@ TEST(StudyChecksCli, ExportCarriesUnitsDescriptionsBooleansArraysAndProvenance) 
   const nlohmann::json& sigma = meta["columns"][3];
   EXPECT_EQ(sigma.at("name"), "flap_sigma");
   EXPECT_EQ(sigma.at("unit"), "1/rev");
-  EXPECT_TRUE(contains(sigma.at("description").get<std::string>(), "characteristic exponent"));
+  // The study's words first, then the result schema's.
+  EXPECT_EQ(sigma.at("description")
+                .get<std::string>()
+                .rfind("Flap damping (Real part of the characteristic exponent", 0),
+            0u)
+      << sigma;
   EXPECT_EQ(meta["columns"][4].at("unit"), "deg");  // tip flap angle, degrees
   EXPECT_EQ(meta["columns"][2].at("type"), "boolean");
   EXPECT_TRUE(contains(meta["columns"][2].at("description").get<std::string>(), "apparent"));
