@@ -231,6 +231,11 @@ std::optional<Target> resolve_target(const StoreArgs& args, const std::string& n
     if (!t.study) return std::nullopt;
     t.name = t.study->name();
   } else if (!args.target.empty()) {
+    const std::filesystem::path path(args.target);
+    if (path.extension() == ".json" || path.has_parent_path()) {
+      std::cerr << "rotorsweep: no study file " << args.target << "\n";
+      return std::nullopt;
+    }
     t.name = args.target;
   }
   if (!name_option.empty()) {

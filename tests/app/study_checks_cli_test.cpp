@@ -145,6 +145,9 @@ TEST(StudyChecksCli, StatusQueryExportAndSpecTakeTheStudyFileOrName) {
   EXPECT_EQ(w.run({"spec", "--study", study, "--point", "3"}).code, 2);  // 3 points: 0..2
   EXPECT_EQ(w.run({"status"}).code, 2);                                  // nothing to go by
   EXPECT_EQ(w.run({"status", "nosuch"}).code, 2);                        // no such database
+  const auto typo = w.run({"export", "tgt.jsn.json"});
+  EXPECT_EQ(typo.code, 2);
+  EXPECT_TRUE(contains(typo.err, "no study file tgt.jsn.json")) << typo.err;
   const auto excluded = w.run(
       {"spec", "--study", w.write("x.json", sleep_study("ex", 3, 0, R"(,"exclude":[{"x":1}])")),
        "--point", "1"});
