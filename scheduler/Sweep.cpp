@@ -308,16 +308,26 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path,
   // Cost classes for the ETA: one per kind and analysis of the jobs to run.
   std::vector<std::size_t> cost_class(plan.to_run.size());
   std::vector<std::uint64_t> class_jobs;
-  if (options_.progress != ProgressMode::none) {
-    std::map<std::string, std::size_t> classes;
-    for (std::size_t i = 0; i < plan.to_run.size(); ++i) {
-      const nlohmann::json spec = study.spec(plan.to_run[i].index);
-      const std::string name = spec.value("schema", std::string()) + " " +
-                               (spec.contains("analysis") ? spec["analysis"].dump() : "");
-      const auto [it, added] = classes.emplace(name, classes.size());
-      if (added) class_jobs.push_back(0);
-      cost_class[i] = it->second;
-      ++class_jobs[it->second];
+  if (options_.progress != ProgressMode::none && !plan.to_run.empty()) {
+    // Only axes at /schema or /analysis change the class; without them there is one class
+    // and no point needs looking at (a 10^6-point study starts at once).
+    std::vector<std::string> class_labels;
+    for (const Axis& a : study.axes()) {
+      if (a.path == "/schema" || a.path == "/analysis") class_labels.push_back(a.label);
+    }
+    if (class_labels.empty()) {
+      class_jobs.push_back(plan.to_run.size());
+    } else {
+      std::map<std::string, std::size_t> classes;
+      for (std::size_t i = 0; i < plan.to_run.size(); ++i) {
+        const nlohmann::json values = study.axis_values(plan.to_run[i].index);
+        std::string name;
+        for (const std::string& label : class_labels) name += values.at(label).dump() + " ";
+        const auto [it, added] = classes.emplace(name, classes.size());
+        if (added) class_jobs.push_back(0);
+        cost_class[i] = it->second;
+        ++class_jobs[it->second];
+      }
     }
   }
   CostEta eta(class_jobs);
