@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rotorsweep {
@@ -23,6 +24,18 @@ struct StateInfo {
   /// are not rotors.
   std::string component;
 };
+
+/// A StateInfo from its first five fields (the others default).
+inline StateInfo make_state_info(std::string name, std::string dof, bool is_rate, int blade,
+                                 double scale) {
+  StateInfo s;
+  s.name = std::move(name);
+  s.dof = std::move(dof);
+  s.is_rate = is_rate;
+  s.blade = blade;
+  s.scale = scale;
+  return s;
+}
 
 /// A dynamic system in azimuth time psi = Omega t (rad). Implementations own immutable
 /// parameters and their scratch workspace; an instance is used by one thread at a time, and

@@ -26,8 +26,8 @@ class ForcedOscillator : public ParametricSystem {
   ForcedOscillator(double w, double z, double c, double f1, double f2, Constraint con,
                    double target = 0.0, double e = 0.0, double scale = 1.0)
       : w_(w), z_(z), c_(c), f1_(f1), f2_(f2), e_(e), target_(target), con_(con) {
-    states_ = {StateInfo{"x", "flap", false, 0, scale},
-               StateInfo{"x_rate", "flap", true, 0, scale}};
+    states_ = {make_state_info("x", "flap", false, 0, scale),
+               make_state_info("x_rate", "flap", true, 0, scale)};
   }
   int size() const override { return 2; }
   int num_parameters() const override { return con_ == Constraint::kNone ? 0 : 1; }
@@ -89,9 +89,9 @@ class OscillatorChain : public ParametricSystem {
     for (int i = 0; i < N_; ++i) {
       std::string name = "q";
       name += std::to_string(i);  // (not "q" + ...: GCC 12 -Wrestrict false positive)
-      states_.push_back(StateInfo{name, "flap", false, -1, 1.0});
+      states_.push_back(make_state_info(name, "flap", false, -1, 1.0));
       name += "_rate";
-      states_.push_back(StateInfo{name, "flap", true, -1, 1.0});
+      states_.push_back(make_state_info(name, "flap", true, -1, 1.0));
       w_.push_back(1.3 + 1.5 * i / N_);
     }
   }

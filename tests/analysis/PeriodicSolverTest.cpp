@@ -36,8 +36,8 @@ class ForcedFlap : public ParametricSystem {
  public:
   ForcedFlap(double gamma, double p, double mu, double theta0, double lambda)
       : g_(gamma), p_(p), mu_(mu), th_(theta0), la_(lambda) {
-    states_ = {StateInfo{"beta", "flap", false, 0, 1.0},
-               StateInfo{"beta_rate", "flap", true, 0, 1.0}};
+    states_ = {make_state_info("beta", "flap", false, 0, 1.0),
+               make_state_info("beta_rate", "flap", true, 0, 1.0)};
   }
   /// The right-hand side, shared with the independent RK4 of the tests.
   static Eigen::Vector2d derivative(double g, double p, double mu, double th, double la, double psi,

@@ -94,8 +94,14 @@ TEST(BemtHover, SmallAngleTwistCutoutTipLoss) {
   EXPECT_NEAR(CT, ct, 1e-12);
   const double CQ = CT * lambda + kSigma * kCd0 * (1.0 - std::pow(kR0, 4)) / 8.0;
   EXPECT_NEAR(t.at("CP").get<double>(), CQ, 1e-12);
-  // The hub torque of the response (force summation) is the same.
-  EXPECT_NEAR(r.at("response").at("hub_loads").at("CQ").at("mean").get<double>(), CQ, 1e-12);
+  // The hub torque of the response (force summation through the small-angle model's root
+  // loads, which equal the generalized forces of its second-order equations) differs from the
+  // first-order blade-element torque by terms of fourth order in the angles: the torque is
+  // already second order (drag and lift times inflow angle), and the coning enters it at
+  // O(beta0^2) relative. Bound: beta0^2 CQ (measured 1.2e-3 CQ at beta0 = 3.6 deg).
+  const double beta0 = t.at("flapping_deg").at("beta0").get<double>() * kDeg;
+  EXPECT_NEAR(r.at("response").at("hub_loads").at("CQ").at("mean").get<double>(), CQ,
+              beta0 * beta0 * CQ);
   EXPECT_NEAR(CT, kCT, 1e-11);
   EXPECT_NEAR(lambda, std::sqrt(CT / 2.0), 1e-11);
 }

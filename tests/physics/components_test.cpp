@@ -22,14 +22,14 @@
 
 #include "engine/analysis/ConstantCoefficient.hpp"
 #include "engine/analysis/Floquet.hpp"
+#include "engine/analysis/PeriodicSolver.hpp"
 #include "engine/analysis/SampledMonodromy.hpp"
 #include "engine/core/FiniteDifference.hpp"
 #include "engine/core/Units.hpp"
 #include "engine/jobs/JobSpec.hpp"
-#include "engine/analysis/PeriodicSolver.hpp"
-#include "engine/rotor/TrimSystem.hpp"
 #include "engine/rotor/RotorOde.hpp"
 #include "engine/rotor/RotorTrim.hpp"
+#include "engine/rotor/TrimSystem.hpp"
 #include "tests/physics/JobFixture.hpp"
 
 namespace rotorsweep::test {
@@ -65,10 +65,15 @@ std::vector<std::complex<double>> upper(const Eigen::VectorXcd& ev) {
   return out;
 }
 
-/// The engine's modes as exponents sigma + i omega, sorted like upper().
-std::vector<std::complex<double>> exponents(const FloquetResult& r) {
+/// The engine's modes as exponents sigma + i omega, sorted like upper(); `pairs` (when
+/// non-null) receives the modes that stand for a complex-conjugate pair of exponents.
+std::vector<std::complex<double>> exponents(const FloquetResult& r,
+                                            std::vector<std::complex<double>>* pairs = nullptr) {
   std::vector<std::complex<double>> out;
-  for (const auto& m : r.modes) out.emplace_back(m.sigma, m.frequency_per_rev);
+  for (const auto& m : r.modes) {
+    out.emplace_back(m.sigma, m.frequency_per_rev);
+    if (pairs && m.pair) pairs->emplace_back(m.sigma, m.frequency_per_rev);
+  }
   std::sort(out.begin(), out.end(), [](auto a, auto b) {
     return std::abs(a.imag() - b.imag()) > 1e-9 ? a.imag() < b.imag() : a.real() < b.real();
   });
@@ -197,13 +202,17 @@ TEST(SectionStates, LaggedAngleOfAttackMatchesIndependentLinearSystem) {
   // K - 1 of the exponents are exactly -1/tau (lag states orthogonal to the flap moment): a
   // double multiplier, which a monodromy with error e splits by ~sqrt(e). Floquet is checked
   // on the coupled exponents (nearest engine exponent) and on the pair's mean (exact to O(e)).
-  auto check_floquet = [&](const std::vector<std::complex<double>>& got, const char* path) {
+  auto check_floquet = [&](const FloquetResult& r, const char* path) {
+    std::vector<std::complex<double>> pairs;
+    const auto got = exponents(r, &pairs);
     double cluster = 0.0;
     int in_cluster = 0;
     for (const auto& z : got) {
       if (std::abs(z + 1.0 / tau) < 1e-3) {
-        cluster += z.real();
-        ++in_cluster;
+        // A split double real multiplier may come out as one complex pair (one mode).
+        const int count = std::count(pairs.begin(), pairs.end(), z) > 0 ? 2 : 1;
+        cluster += count * z.real();
+        in_cluster += count;
       }
     }
     ASSERT_EQ(in_cluster, K - 1) << path;
@@ -215,7 +224,7 @@ TEST(SectionStates, LaggedAngleOfAttackMatchesIndependentLinearSystem) {
       EXPECT_LT(best, 1e-7) << path << " exponent " << e;
     }
   };
-  check_floquet(exponents(floquet(ode, t.x0)), "variational");
+  check_floquet(floquet(ode, t.x0), "variational");
 
   // Hover with cyclic pitch: periodic coefficients in the inputs, so the balance runs (this
   // used to run shooting because the period was read before the inputs were set).
@@ -227,9 +236,8 @@ TEST(SectionStates, LaggedAngleOfAttackMatchesIndependentLinearSystem) {
   rotor::TrimSystem at_trim(model, rotor::TrimProblem{}, tc.inputs);
   const auto J = orbit_jacobians(at_trim, Eigen::VectorXd(0), tc.balance_states, 1e-5);
   const SampledMonodromy mono = sampled_monodromy_magnus_adaptive(J, 1e-10);
-  const auto hb =
-      exponents(floquet_from_monodromy(mono.matrix, mono.mean, model->states(), units::kTwoPi));
-  check_floquet(hb, "harmonic balance");
+  check_floquet(floquet_from_monodromy(mono.matrix, mono.mean, model->states(), units::kTwoPi),
+                "harmonic balance");
 }
 
 // Validation: the textbook flap blades (all N simulated) with the lagged momentum inflow in
