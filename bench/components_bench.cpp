@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -47,6 +49,10 @@ std::shared_ptr<const rotor::RotorModel> hundred_state_model(bool inflow_state) 
                    "/studies/examples/soft_inplane_mu03.job.json");
   nlohmann::json job = nlohmann::json::parse(in);
   job["aero"]["stations"] = 19;
+  // Root cutout above mu: U_T > 0 over the lifting span. The quasi-steady angle of attack
+  // jumps by pi where U_T changes sign (the loads do not: c_l vanishes at 90 deg), and a
+  // state that lags a discontinuous target is not the smooth periodic system to time.
+  job["rotor"]["root_cutout"] = 0.35;
   rotor::RotorConfig c = jobs::rotor_config(jobs::parse_job_spec(job));
   c.simulated_blades = c.blades;
   c.section_lag_tau = 0.3;
@@ -71,6 +77,7 @@ void BM_HundredStateTrim(benchmark::State& state) {
       break;
     }
     rhs = t.summary.rhs_evaluations;
+    if (std::getenv("RS_BENCH_VERBOSE")) std::fprintf(stderr, "%s\n", t.summary.message.c_str());
     benchmark::DoNotOptimize(t);
   }
   state.counters["states"] = model->size();

@@ -133,12 +133,102 @@ SampledMonodromy sampled_monodromy_magnus(const std::vector<Eigen::MatrixXd>& ja
   return out;
 }
 
+namespace {
+
+/// The sets of states that couple: connected components of the graph whose edges are the
+/// entries (i, j) nonzero in any sample. Components are in increasing order of their first
+/// state, states increasing within each.
+std::vector<std::vector<int>> coupled_blocks(const std::vector<Eigen::MatrixXd>& A) {
+  const int n = static_cast<int>(A.front().rows());
+  std::vector<int> parent(n);
+  for (int i = 0; i < n; ++i) parent[i] = i;
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& M : A)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        if (M(i, j) != 0.0) {
+          const int a = find(i), b = find(j);
+          if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        }
+  std::vector<std::vector<int>> blocks;
+  std::vector<int> index(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const int r = find(i);
+    if (index[r] < 0) {
+      index[r] = static_cast<int>(blocks.size());
+      blocks.emplace_back();
+    }
+    blocks[index[r]].push_back(i);
+  }
+  return blocks;
+}
+
+/// The adaptive Magnus product of one coupled block (see the header).
+Eigen::MatrixXd magnus_adaptive_block(const std::vector<Eigen::MatrixXd>& jacobians, double rtol,
+                                      int& steps_out, double& estimate_out) {
+  int n = 0;
+  const TrigInterpolant interp = interpolate_jacobians(jacobians, n);
+  // Start at a quarter of the samples: on the rotor orbits about half as many steps as
+  // samples already meet 1e-10 (sixth order), and the doubling's estimate decides from there.
+  int steps = std::max(32, (static_cast<int>(jacobians.size()) + 3) / 4);
+  Eigen::MatrixXd coarse = magnus_product(interp, n, steps);
+  for (;;) {
+    steps *= 2;
+    Eigen::MatrixXd fine = magnus_product(interp, n, steps);
+    const double scale = fine.cwiseAbs().maxCoeff();
+    const double estimate = (fine - coarse).cwiseAbs().maxCoeff() / 63.0;
+    if (estimate <= rtol * scale || steps >= 8192) {
+      steps_out = steps;
+      estimate_out = estimate / scale;
+      return fine;
+    }
+    coarse = std::move(fine);
+  }
+}
+
+}  // namespace
+
 SampledMonodromy sampled_monodromy_magnus_adaptive(const std::vector<Eigen::MatrixXd>& jacobians,
                                                    double rtol) {
   const auto start = std::chrono::steady_clock::now();
   int n = 0;
   const TrigInterpolant interp = interpolate_jacobians(jacobians, n);
-  int steps = std::max(32, static_cast<int>(jacobians.size()));
+  // States that do not couple (blades with algebraic inflow) give a block-diagonal monodromy
+  // (after a permutation): each block by itself costs sum n_b^3 instead of n^3 per step.
+  const auto blocks = coupled_blocks(jacobians);
+  if (blocks.size() > 1) {
+    SampledMonodromy out;
+    out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
+    out.matrix = Eigen::MatrixXd::Zero(n, n);
+    int max_steps = 0;
+    double max_estimate = 0.0;
+    for (const auto& b : blocks) {
+      const int nb = static_cast<int>(b.size());
+      std::vector<Eigen::MatrixXd> sub(jacobians.size(), Eigen::MatrixXd(nb, nb));
+      for (std::size_t k = 0; k < jacobians.size(); ++k)
+        for (int j = 0; j < nb; ++j)
+          for (int i = 0; i < nb; ++i) sub[k](i, j) = jacobians[k](b[i], b[j]);
+      int steps = 0;
+      double estimate = 0.0;
+      const Eigen::MatrixXd Pb = magnus_adaptive_block(sub, rtol, steps, estimate);
+      for (int j = 0; j < nb; ++j)
+        for (int i = 0; i < nb; ++i) out.matrix(b[i], b[j]) = Pb(i, j);
+      max_steps = std::max(max_steps, steps);
+      max_estimate = std::max(max_estimate, estimate);
+    }
+    out.summary.termination = "ok";
+    out.summary.message = "monodromy of the interpolated Jacobian: sixth-order Magnus on " +
+                          std::to_string(blocks.size()) + " uncoupled blocks, up to " +
+                          std::to_string(max_steps) + " steps, error estimate " +
+                          std::to_string(max_estimate) + " relative";
+    out.summary.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+  }
+  int steps = std::max(32, (static_cast<int>(jacobians.size()) + 3) / 4);
   Eigen::MatrixXd coarse = magnus_product(interp, n, steps);
   for (;;) {
     steps *= 2;

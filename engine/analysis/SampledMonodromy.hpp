@@ -33,10 +33,12 @@ SampledMonodromy sampled_monodromy(const std::vector<Eigen::MatrixXd>& jacobians
 SampledMonodromy sampled_monodromy_magnus(const std::vector<Eigen::MatrixXd>& jacobians,
                                           int intervals);
 
-/// Magnus with step doubling from max(samples, 32) steps until the change of Phi, divided by
-/// 2^6 - 1 (the error estimate of the finer result for a sixth-order method), is at most
+/// Magnus with step doubling from max(samples / 4, 32) steps until the change of Phi, divided
+/// by 2^6 - 1 (the error estimate of the finer result for a sixth-order method), is at most
 /// `rtol` times |Phi| (max norm), or 8192 steps. Returns the finer result; the message
-/// gives the steps and the estimate.
+/// gives the steps and the estimate. States that never couple (no nonzero entry between them
+/// in any sample, e.g. blades with algebraic inflow) are integrated as separate blocks, each
+/// to its own estimate: Phi is then exactly block diagonal after the permutation.
 SampledMonodromy sampled_monodromy_magnus_adaptive(const std::vector<Eigen::MatrixXd>& jacobians,
                                                    double rtol);
 

@@ -117,10 +117,7 @@ TrimSolution trim_rotor(const RotorModel& model, const TrimProblem& problem,
                                  solver_options(opt, PeriodicMethod::kShooting, period));
     sol = to_trim(again, shared, orbit, opt, period);
     sol.summary.absorb(hb);
-    sol.summary.message = "harmonic balance: " + hb.message +
-                          "; fell back on shooting: " + sol.summary.message;
-  } else if (orbit.method == "harmonic_balance") {
-    sol.summary.message = "harmonic balance: " + sol.summary.message;
+    sol.summary.message = hb.message + "; fell back on shooting: " + sol.summary.message;
   }
   sol.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sol;
