@@ -16,6 +16,11 @@ PeriodicOrbit solve_equilibrium(ParametricSystem& sys, const Eigen::VectorXd& x_
   ko.ftol = opt.tolerance;
   ko.max_iterations = opt.max_iterations;
   ko.fd_eps = opt.fd_eps;
+  // A smooth algebraic problem: forward differences and modified Newton (the Jacobian kept
+  // for up to 10 iterations) converge in as many iterations as central differences and full
+  // Newton, at less than half the right-hand sides.
+  ko.central_differences = false;
+  ko.max_setup_calls = 10;
   ko.uscale.resize(N);
   ko.fscale.resize(N);
   for (int i = 0; i < n; ++i) ko.uscale(i) = ko.fscale(i) = sys.states()[i].scale;

@@ -41,7 +41,8 @@
 /// (a multiplier outside the unit circle) is not driven away from by its own transient.
 ///
 /// **Equilibrium** (period 0, Equilibrium.cpp): f(0, x; p) = 0 and g(y(0, x; p), p) = 0 by
-/// KinsolSolver (central-difference Jacobian, steps fd_eps times the scales).
+/// KinsolSolver (modified Newton on a forward-difference Jacobian, steps fd_eps times the
+/// scales).
 ///
 /// Scales: every convergence test is max(|R_i| / scale_i over state rows, |g_l|) <= tolerance
 /// and the step max(|dx_i| / scale_i, |dp_l| / parameter_scale(l)) <= tolerance (shooting and

@@ -9,6 +9,7 @@
 #include "engine/analysis/ConstantCoefficient.hpp"
 #include "engine/analysis/Floquet.hpp"
 #include "engine/analysis/Harmonics.hpp"
+#include "engine/analysis/PeriodicSolver.hpp"
 #include "engine/analysis/SampledMonodromy.hpp"
 #include "engine/core/KinsolSolver.hpp"
 #include "engine/core/SpecError.hpp"
@@ -16,10 +17,10 @@
 #include "engine/jobs/JobDefaults.hpp"
 #include "engine/jobs/JobSpec.hpp"
 #include "engine/jobs/SchemaValidator.hpp"
-#include "engine/analysis/PeriodicSolver.hpp"
 #include "engine/rotor/RotorOde.hpp"
 #include "engine/rotor/RotorTrim.hpp"
 #include "engine/rotor/TrimSystem.hpp"
+#include "engine/structure/RigidBlade.hpp"
 #include "rotorsweep/BuildInfo.hpp"
 
 namespace rotorsweep::jobs {
@@ -273,7 +274,9 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
 void validate_job(const nlohmann::json& spec) {
   validate_against_schema(spec, SchemaKind::kJob);
   const JobSpec s = parse_job_spec(spec);
-  rotor::RotorModel check(rotor_config(s));  // spring sizing errors are spec errors
+  // Spring sizing errors are spec errors; the blade alone sizes its springs (a whole rotor
+  // model would also build its quadrature and state layout for nothing).
+  const structure::RigidBlade check(rotor_config(s).blade);
   (void)check;
 }
 
