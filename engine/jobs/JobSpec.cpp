@@ -180,7 +180,7 @@ JobSpec parse_job_spec(const json& raw) {
   s.inflow.kind = inflow == "constant"  ? inflow::InflowKind::kConstant
                   : inflow == "uniform" ? inflow::InflowKind::kUniform
                                         : inflow::InflowKind::kLinear;
-  if (s.inflow.kind == inflow::InflowKind::kConstant)
+  if (s.inflow.kind == inflow::InflowKind::kConstant || r.has("/inflow/lambda"))
     s.inflow.lambda = r.number("/inflow/lambda", -0.5, 0.5);
   const auto lm = r.choice("/inflow/linear_model",
                            {"drees", "coleman", "pitt_peters", "white_blake", "howlett"});
@@ -190,6 +190,15 @@ JobSpec parse_job_spec(const json& raw) {
                           : lm == "pitt_peters" ? LinearModel::kPittPeters
                           : lm == "white_blake" ? LinearModel::kWhiteBlake
                                                 : LinearModel::kHowlett;
+
+  // Fields of models not implemented yet, and the dimensional rotor data no analysis uses
+  // yet: checked against the schema's bounds all the same, so that a job is valid for the
+  // engine exactly when it is for the schema (tests/schema/bounds_test.cpp).
+  if (r.has("/inflow/harmonics")) r.integer("/inflow/harmonics", 0, 12);
+  if (r.has("/rotor/blade/elements")) r.integer("/rotor/blade/elements", 1, 50);
+  if (r.has("/rotor/blade/modes")) r.integer("/rotor/blade/modes", 1, 20);
+  for (const char* p : {"/rotor/radius_m", "/rotor/tip_speed_mps", "/rotor/rpm"})
+    if (r.has(p)) r.number(p, 0, 1e300, true);
 
   // Condition.
   auto& c = s.condition;
@@ -254,7 +263,7 @@ JobSpec parse_job_spec(const json& raw) {
   n.atol = r.number("/numerics/atol", 0, 1e-3, true);
   n.bdf = r.choice("/numerics/integrator", {"adams", "bdf"}) == "bdf";
   n.periodic_tolerance = r.number("/numerics/periodic_tolerance", 0, 1e-2, true);
-  n.max_iterations = r.integer("/numerics/max_iterations", 1, 500);
+  n.max_iterations = r.integer("/numerics/max_iterations", 1, 1000);
   n.fd_eps = r.number("/numerics/fd_eps", 0, 1e-2, true);
   n.transient_periods = r.integer("/numerics/transient_periods", 0, 200);
   n.output_points = r.integer("/numerics/output_points", 4, 3600);
