@@ -211,8 +211,10 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
   guess.theta1s = s.trim.theta1s;
   rotor::TrimOptions topt;
   topt.integ = integrator_options(s.numerics);
-  topt.tolerance = std::min(s.trim.tolerance, s.numerics.periodic_tolerance);
-  topt.max_iterations = std::max(s.trim.max_iterations, s.numerics.max_iterations);
+  // One Newton problem: the trim's settings govern it when controls are trimmed, the
+  // periodic solve's otherwise (each loosens as well as tightens: the schema's meaning).
+  topt.tolerance = problem.wind_tunnel ? s.trim.tolerance : s.numerics.periodic_tolerance;
+  topt.max_iterations = problem.wind_tunnel ? s.trim.max_iterations : s.numerics.max_iterations;
   topt.transient_periods = s.numerics.transient_periods;
   topt.samples = s.numerics.output_points;
   topt.fd_eps = s.numerics.fd_eps;
