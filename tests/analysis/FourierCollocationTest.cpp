@@ -48,7 +48,7 @@ TEST(FourierGrid, DifferentiatesTrigonometricPolynomialsExactly) {
 TEST(TrigInterpolant, ReproducesItsPolynomialAnywhereAndItsAmplitudes) {
   const int H = 5;
   const FourierGrid g = fourier_grid(H);
-  std::vector<Eigen::VectorXd> samples(g.points, Eigen::VectorXd(2));
+  std::vector<Eigen::VectorXd> samples(g.points, Eigen::VectorXd::Zero(2));
   for (int j = 0; j < g.points; ++j) {
     samples[j](0) = poly(g.psi[j], H);
     samples[j](1) = 2.0 * std::sin(2.0 * g.psi[j] + 0.4);
@@ -70,7 +70,7 @@ TEST(TrigInterpolant, ReproducesItsPolynomialAnywhereAndItsAmplitudes) {
   // Resampling onto a finer grid is exact.
   const auto fine = resample(samples, 31);
   for (int j = 0; j < 31; ++j) EXPECT_NEAR(fine[j](0), poly(kTwoPi * j / 31, H), 1e-13);
-  EXPECT_THROW(TrigInterpolant(std::vector<Eigen::VectorXd>(4, Eigen::VectorXd(1))),
+  EXPECT_THROW(TrigInterpolant(std::vector<Eigen::VectorXd>(4, Eigen::VectorXd::Zero(1))),
                std::invalid_argument);
 }
 
@@ -79,12 +79,11 @@ std::vector<Eigen::MatrixXd> sample_jacobian(FlappingBlade& sys, int H) {
   std::vector<Eigen::MatrixXd> A;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(2), e(2), f(2);
   for (double psi : g.psi) {
-    Eigen::MatrixXd a(2, 2);
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2, 2);
     for (int c = 0; c < 2; ++c) {  // the system is linear: A e_c = f(e_c)
-      e.setZero();
-      e(c) = 1.0;
+      e = Eigen::VectorXd::Unit(2, c);
       sys.rhs(psi, e, f);
-      a.col(c) = f;
+      for (int i = 0; i < 2; ++i) a(i, c) = f(i);
     }
     A.push_back(a);
   }

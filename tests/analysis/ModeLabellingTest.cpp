@@ -50,8 +50,10 @@ LinearSystem oscillators(const std::vector<std::string>& fam, const std::vector<
   const Eigen::MatrixXd Ay = s.cwiseInverse().asDiagonal() * A * s.asDiagonal();
   std::vector<StateInfo> st;
   for (int i = 0; i < m; ++i) {
-    st.push_back(displacement("q" + std::to_string(i), fam[i]));
-    st.push_back(rate("q" + std::to_string(i), fam[i]));
+    std::string name = "q";
+    name += std::to_string(i);  // (not "q" + ...: GCC 12 -Wrestrict false positive)
+    st.push_back(displacement(name, fam[i]));
+    st.push_back(rate(name, fam[i]));
   }
   return LinearSystem(Ay, st);
 }
