@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace rotorsweep {
 
@@ -16,17 +17,25 @@ struct Summary {
   long rhs_evaluations = 0;        ///< right-hand-side evaluations, all integrations together
   double residual_norm = 0.0;      ///< final residual (max norm), problem units
   double wall_s = 0.0;             ///< wall-clock seconds of the analysis
+  /// What a user should know although the analysis ended "ok": an input that is not used, a
+  /// fallback taken, a substitution made. Deterministic (part of the physics fields).
+  std::vector<std::string> warnings;
 
-  /// Adds the counters of a sub-analysis (iterations, rhs evaluations) to this one.
+  /// Adds the counters (iterations, rhs evaluations) and warnings of a sub-analysis.
   void absorb(const Summary& other) {
     iterations += other.iterations;
     rhs_evaluations += other.rhs_evaluations;
+    warnings.insert(warnings.end(), other.warnings.begin(), other.warnings.end());
   }
 
   nlohmann::json to_json() const {
-    return {{"termination", termination},     {"message", message},
-            {"iterations", iterations},       {"rhs_evaluations", rhs_evaluations},
-            {"residual_norm", residual_norm}, {"wall_s", wall_s}};
+    return {{"termination", termination},
+            {"message", message},
+            {"iterations", iterations},
+            {"rhs_evaluations", rhs_evaluations},
+            {"residual_norm", residual_norm},
+            {"wall_s", wall_s},
+            {"warnings", warnings}};
   }
 };
 

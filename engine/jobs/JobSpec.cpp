@@ -205,6 +205,9 @@ JobSpec parse_job_spec(const json& raw) {
   c.advance_ratio = r.number("/condition/advance_ratio", 0, 2.5);
   c.shaft_angle = deg(r.number("/condition/shaft_angle_deg", -30, 30));
   c.tip_mach = r.number("/condition/tip_mach", 0, 1, false, true);
+  if (c.tip_mach > 0.0)
+    s.warnings.push_back(
+        "/condition/tip_mach is not used yet: the aerodynamics are incompressible");
   if (r.has("/condition/CT") && r.has("/condition/CT_sigma"))
     throw SpecError("/condition/CT_sigma", "give CT or CT_sigma, not both");
   if (r.has("/condition/CT")) {
@@ -219,6 +222,9 @@ JobSpec parse_job_spec(const json& raw) {
     if (!c.has_CT) {  // a wind-tunnel trim to the weight coefficient (no fuselage model)
       c.has_CT = true;
       c.CT = cw;
+      s.warnings.push_back(
+          "/condition/CW is the thrust target CT of the wind-tunnel trim (no propulsive trim "
+          "or fuselage yet)");
     }
   }
 

@@ -76,6 +76,8 @@ struct NumericsSpec {
 };
 
 struct JobSpec {
+  /// Inputs accepted but not used as a user may expect (reported in the result's summary).
+  std::vector<std::string> warnings;
   Analysis analysis = Analysis::kTrim;
   RotorSpec rotor;
   aero::AeroOptions aero;

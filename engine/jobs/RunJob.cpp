@@ -309,6 +309,7 @@ nlohmann::json run_job(const nlohmann::json& spec, const RunOptions& options) {
     if (summary.termination == "ok") summary.termination = "failed";
     if (summary.message.empty()) summary.message = e.what();
   }
+  summary.warnings.insert(summary.warnings.begin(), s.warnings.begin(), s.warnings.end());
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result["summary"] = summary.to_json();
   return result;

@@ -15,8 +15,7 @@ namespace rotorsweep::rotor {
 
 namespace {
 
-PeriodicSolverOptions solver_options(const TrimOptions& opt, PeriodicMethod method,
-                                     double period) {
+PeriodicSolverOptions solver_options(const TrimOptions& opt, PeriodicMethod method, double period) {
   PeriodicSolverOptions po;
   po.method = method == PeriodicMethod::kShooting ? rotorsweep::PeriodicMethod::kShooting
                                                   : rotorsweep::PeriodicMethod::kHarmonicBalance;
@@ -118,6 +117,8 @@ TrimSolution trim_rotor(const RotorModel& model, const TrimProblem& problem,
     sol = to_trim(again, shared, orbit, opt, period);
     sol.summary.absorb(hb);
     sol.summary.message = hb.message + "; fell back on shooting: " + sol.summary.message;
+    sol.summary.warnings.push_back("the harmonic balance did not converge (" + hb.termination +
+                                   "); the trim fell back on shooting");
   }
   sol.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sol;

@@ -200,7 +200,7 @@ TEST(StudyCli, EnginePhysicsFailureIsStoredAndTheRestCompletes) {
   ASSERT_TRUE(std::filesystem::exists(base)) << "the example job is part of the repository";
   // CT = 0.045 (CT/sigma 0.64) is far past stall for this rotor: the trim cannot converge.
   const std::string study = w.write("f.json", R"({"schema":"rotorsweep.study/1","name":"engfail",
-      "base":{"$ref":")" + base + R"(","trim":{"max_iterations":1}},
+      "base":{"$ref":")" + base + R"("},
       "axes":[{"path":"/condition/CT","values":[0.005,0.045]}],
       "outputs":{"lag1_sigma":"/damping/modes/label=lag1/sigma"}})");
   const std::string db = w.path("f.sqlite");

@@ -52,3 +52,40 @@ TEST(TrimOptions, FixedControlsUsePeriodicTolerance) {
 
 }  // namespace
 }  // namespace rotorsweep::test
+
+namespace rotorsweep::test {
+namespace {
+
+bool has_warning(const nlohmann::json& r, const std::string& text) {
+  for (const auto& w : r["summary"]["warnings"])
+    if (w.get<std::string>().find(text) != std::string::npos) return true;
+  return false;
+}
+
+// Inputs that are accepted but not used as a user may expect are said so in the result.
+TEST(Warnings, UnusedAndSubstitutedInputsAndFallbacksAreReported) {
+  auto plain = soft_inplane_trim();
+  const auto ok = run_ok(plain);
+  EXPECT_TRUE(ok["summary"]["warnings"].empty()) << ok["summary"]["warnings"].dump();
+
+  auto mach = soft_inplane_trim();
+  mach["condition"]["tip_mach"] = 0.6;
+  EXPECT_TRUE(has_warning(run_ok(mach), "/condition/tip_mach"));
+
+  auto cw = soft_inplane_trim();
+  cw["condition"].erase("CT");
+  cw["condition"]["CW"] = 0.005;
+  const auto rcw = run_ok(cw);
+  EXPECT_TRUE(has_warning(rcw, "/condition/CW"));
+  EXPECT_NEAR(rcw["trim"]["CT"].get<double>(), 0.005, 1e-9);
+
+  auto fallback = soft_inplane_trim();
+  fallback["trim"]["max_iterations"] = 1;  // the balance cannot converge in one iteration
+  fallback["trim"]["tolerance"] = 1e-8;
+  jobs::RunOptions opt;
+  const auto rf = jobs::run_job(fallback, opt);
+  EXPECT_TRUE(has_warning(rf, "fell back on shooting")) << rf["summary"].dump();
+}
+
+}  // namespace
+}  // namespace rotorsweep::test
