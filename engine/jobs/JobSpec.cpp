@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string_view>
 
 #include "engine/core/SpecError.hpp"
 #include "engine/core/Units.hpp"
@@ -20,11 +21,11 @@ class Reader {
   explicit Reader(const json& root) : root_(root) {}
 
   const json& node(const std::string& ptr) const {
-    const json::json_pointer p(ptr);
-    if (!root_.contains(p)) throw SpecError(ptr, "required field is missing");
-    return root_.at(p);
+    const json* v = find(ptr);
+    if (!v) throw SpecError(ptr, "required field is missing");
+    return *v;
   }
-  bool has(const std::string& ptr) const { return root_.contains(json::json_pointer(ptr)); }
+  bool has(const std::string& ptr) const { return find(ptr) != nullptr; }
 
   double number(const std::string& ptr, double lo, double hi, bool lo_open = false,
                 bool hi_open = false) const {
@@ -68,6 +69,34 @@ class Reader {
 
  private:
   static std::string type_name(const json& v) { return std::string(v.type_name()); }
+  /// The value at a JSON pointer made of plain member names and array indices (the parser's
+  /// own literals: no "~" escapes), or null. Walks the tree without building a json_pointer,
+  /// which allocated a token vector per field read (a third of a cached study's planning).
+  const json* find(std::string_view ptr) const {
+    const json* v = &root_;
+    while (!ptr.empty()) {
+      ptr.remove_prefix(1);  // the '/'
+      const std::size_t end = std::min(ptr.find('/'), ptr.size());
+      const std::string_view token = ptr.substr(0, end);
+      ptr.remove_prefix(end);
+      if (v->is_object()) {
+        const auto it = v->find(token);
+        if (it == v->end()) return nullptr;
+        v = &*it;
+      } else if (v->is_array()) {
+        std::size_t i = 0;
+        for (char ch : token) {
+          if (ch < '0' || ch > '9') return nullptr;
+          i = 10 * i + static_cast<std::size_t>(ch - '0');
+        }
+        if (token.empty() || i >= v->size()) return nullptr;
+        v = &(*v)[i];
+      } else {
+        return nullptr;
+      }
+    }
+    return v;
+  }
   static std::string fmt(double x) {
     json j = x;
     return j.dump();
@@ -97,7 +126,11 @@ std::string to_string(Analysis analysis) {
 
 JobSpec parse_job_spec(const json& raw) {
   if (!raw.is_object()) throw SpecError("", "a job must be a JSON object");
-  const json j = with_defaults(raw);
+  return parse_defaulted_job_spec(with_defaults(raw));
+}
+
+JobSpec parse_defaulted_job_spec(const json& j) {
+  if (!j.is_object()) throw SpecError("", "a job must be a JSON object");
   const Reader r(j);
   JobSpec s;
 

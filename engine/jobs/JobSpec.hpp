@@ -91,6 +91,8 @@ struct JobSpec {
 /// Parses a job (already schema-valid or not): every semantic error throws SpecError with
 /// the JSON pointer of the field. Fills defaults.
 JobSpec parse_job_spec(const nlohmann::json& spec);
+/// The same for a job whose defaults are already filled in (with_defaults).
+JobSpec parse_defaulted_job_spec(const nlohmann::json& spec);
 
 /// The rotor model configuration of a parsed job.
 rotor::RotorConfig rotor_config(const JobSpec& spec);
