@@ -228,27 +228,18 @@ SampledMonodromy sampled_monodromy_magnus_adaptive(const std::vector<Eigen::Matr
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
   }
-  int steps = std::max(32, (static_cast<int>(jacobians.size()) + 3) / 4);
-  Eigen::MatrixXd coarse = magnus_product(interp, n, steps);
-  for (;;) {
-    steps *= 2;
-    Eigen::MatrixXd fine = magnus_product(interp, n, steps);
-    const double scale = fine.cwiseAbs().maxCoeff();
-    const double estimate = (fine - coarse).cwiseAbs().maxCoeff() / 63.0;
-    if (estimate <= rtol * scale || steps >= 8192) {
-      SampledMonodromy out;
-      out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
-      out.matrix = std::move(fine);
-      out.summary.termination = "ok";
-      out.summary.message = "monodromy of the interpolated Jacobian: sixth-order Magnus, " +
-                            std::to_string(steps) + " steps, error estimate " +
-                            std::to_string(estimate / scale) + " relative";
-      out.summary.wall_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      return out;
-    }
-    coarse = std::move(fine);
-  }
+  int steps = 0;
+  double estimate = 0.0;
+  SampledMonodromy out;
+  out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
+  out.matrix = magnus_adaptive_block(jacobians, rtol, steps, estimate);
+  out.summary.termination = "ok";
+  out.summary.message = "monodromy of the interpolated Jacobian: sixth-order Magnus, " +
+                        std::to_string(steps) + " steps, error estimate " +
+                        std::to_string(estimate) + " relative";
+  out.summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
 }
 
 }  // namespace rotorsweep
