@@ -48,14 +48,14 @@ set multiplot layout 1,2 title "Seed 000 soft-in-plane blade (rigid equivalent),
 set xlabel "advance ratio mu"
 set ylabel "lag mode sigma (1/rev)"
 set grid
-plot "results/quickstart.csv" using (column("mu")):(column("apparent_mass") == 0 ? column("lag1_sigma") : 1/0) with linespoints title "lag1, no apparent mass", \
-     "" using (column("mu")):(column("apparent_mass") == 1 ? column("lag1_sigma") : 1/0) with linespoints title "lag1, apparent mass"
+plot "results/quickstart.csv" using (column("mu")):(strcol("apparent_mass") eq "false" ? column("lag1_sigma") : 1/0) with linespoints title "lag1, no apparent mass", \
+     "" using (column("mu")):(strcol("apparent_mass") eq "true" ? column("lag1_sigma") : 1/0) with linespoints title "lag1, apparent mass"
 set ylabel "torsion and flap sigma (1/rev)"
 set key center right
-plot "results/quickstart.csv" using (column("mu")):(column("apparent_mass") == 0 ? column("torsion1_sigma") : 1/0) with linespoints title "torsion1, no apparent mass", \
-     "" using (column("mu")):(column("apparent_mass") == 1 ? column("torsion1_sigma") : 1/0) with linespoints title "torsion1, apparent mass", \
-     "" using (column("mu")):(column("apparent_mass") == 0 ? column("flap1_sigma") : 1/0) with linespoints title "flap1, no apparent mass", \
-     "" using (column("mu")):(column("apparent_mass") == 1 ? column("flap1_sigma") : 1/0) with linespoints title "flap1, apparent mass"
+plot "results/quickstart.csv" using (column("mu")):(strcol("apparent_mass") eq "false" ? column("torsion1_sigma") : 1/0) with linespoints title "torsion1, no apparent mass", \
+     "" using (column("mu")):(strcol("apparent_mass") eq "true" ? column("torsion1_sigma") : 1/0) with linespoints title "torsion1, apparent mass", \
+     "" using (column("mu")):(strcol("apparent_mass") eq "false" ? column("flap1_sigma") : 1/0) with linespoints title "flap1, no apparent mass", \
+     "" using (column("mu")):(strcol("apparent_mass") eq "true" ? column("flap1_sigma") : 1/0) with linespoints title "flap1, apparent mass"
 unset multiplot
 GNUPLOT
   echo "wrote results/quickstart.png"
