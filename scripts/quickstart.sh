@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
 # `make run`: runs studies/quickstart.json into results/quickstart.sqlite, prints a summary
 # table, writes results/quickstart.csv and, when gnuplot is installed, results/quickstart.png.
-# Usage: scripts/quickstart.sh [BUILD_DIR]   (default: build)
+# Usage: scripts/quickstart.sh [BUILD_DIR]   (default: build); RS_RESULTS=DIR writes there
+# instead of results/ (the tests do).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD="${1:-build}"
 RS="$BUILD/app/rotorsweep"
-DB=results/quickstart.sqlite
+OUT="${RS_RESULTS:-results}"
+DB="$OUT/quickstart.sqlite"
 if [ ! -x "$RS" ]; then
   echo "quickstart: $RS is not built (run: make build)" >&2
   exit 2
 fi
-mkdir -p results
+mkdir -p "$OUT"
 
 # Exit code 1 means some points failed: the others are stored, so go on and tabulate them.
 rc=0
@@ -34,31 +36,31 @@ echo "Lag, flap and torsion damping (sigma, 1/rev; negative = stable) and collec
          status
   FROM study_quickstart ORDER BY apparent_mass, mu"
 
-"$RS" export --db "$DB" --study quickstart --format csv -o results/quickstart.csv
+"$RS" export --db "$DB" --study quickstart --format csv -o "$OUT/quickstart.csv"
 echo
-echo "wrote results/quickstart.csv ($(($(wc -l < results/quickstart.csv) - 1)) points), database $DB"
+echo "wrote $OUT/quickstart.csv ($(($(wc -l < "$OUT/quickstart.csv") - 1)) points), database $DB"
 
 if command -v gnuplot > /dev/null 2>&1; then
-  gnuplot <<'GNUPLOT'
+  gnuplot -e "dir='$OUT'" - <<'GNUPLOT'
 set terminal pngcairo size 1000,420 noenhanced font ",10"
-set output "results/quickstart.png"
+set output dir."/quickstart.png"
 set datafile separator ","
 set key autotitle columnhead bottom left
 set multiplot layout 1,2 title "Seed 000 soft-in-plane blade (rigid equivalent), quasi-steady aero, uniform inflow, CT = 0.005"
 set xlabel "advance ratio mu"
 set ylabel "lag mode sigma (1/rev)"
 set grid
-plot "results/quickstart.csv" using (column("mu")):(strcol("apparent_mass") eq "false" ? column("lag1_sigma") : 1/0) with linespoints title "lag1, no apparent mass", \
+plot dir."/quickstart.csv" using (column("mu")):(strcol("apparent_mass") eq "false" ? column("lag1_sigma") : 1/0) with linespoints title "lag1, no apparent mass", \
      "" using (column("mu")):(strcol("apparent_mass") eq "true" ? column("lag1_sigma") : 1/0) with linespoints title "lag1, apparent mass"
 set ylabel "torsion and flap sigma (1/rev)"
 set key center right
-plot "results/quickstart.csv" using (column("mu")):(strcol("apparent_mass") eq "false" ? column("torsion1_sigma") : 1/0) with linespoints title "torsion1, no apparent mass", \
+plot dir."/quickstart.csv" using (column("mu")):(strcol("apparent_mass") eq "false" ? column("torsion1_sigma") : 1/0) with linespoints title "torsion1, no apparent mass", \
      "" using (column("mu")):(strcol("apparent_mass") eq "true" ? column("torsion1_sigma") : 1/0) with linespoints title "torsion1, apparent mass", \
      "" using (column("mu")):(strcol("apparent_mass") eq "false" ? column("flap1_sigma") : 1/0) with linespoints title "flap1, no apparent mass", \
      "" using (column("mu")):(strcol("apparent_mass") eq "true" ? column("flap1_sigma") : 1/0) with linespoints title "flap1, apparent mass"
 unset multiplot
 GNUPLOT
-  echo "wrote results/quickstart.png"
+  echo "wrote $OUT/quickstart.png"
 else
   echo "(gnuplot not installed: no plot)"
 fi
