@@ -18,7 +18,8 @@ struct Summary {
   double residual_norm = 0.0;      ///< final residual (max norm), problem units
   double wall_s = 0.0;             ///< wall-clock seconds of the analysis
   /// What a user should know although the analysis ended "ok": an input that is not used, a
-  /// fallback taken, a substitution made. Deterministic (part of the physics fields).
+  /// fallback taken, a substitution made. Deterministic; a job's result carries them as its
+  /// top-level "warnings" (not in to_json()).
   std::vector<std::string> warnings;
 
   /// Adds the counters (iterations, rhs evaluations) and warnings of a sub-analysis.
@@ -34,8 +35,7 @@ struct Summary {
             {"iterations", iterations},
             {"rhs_evaluations", rhs_evaluations},
             {"residual_norm", residual_norm},
-            {"wall_s", wall_s},
-            {"warnings", warnings}};
+            {"wall_s", wall_s}};
   }
 };
 

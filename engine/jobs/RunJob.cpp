@@ -325,6 +325,7 @@ nlohmann::json run_job(const nlohmann::json& spec, const RunOptions& options) {
   summary.warnings.insert(summary.warnings.begin(), s.warnings.begin(), s.warnings.end());
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result["summary"] = summary.to_json();
+  result["warnings"] = summary.warnings;
   return result;
 }
 

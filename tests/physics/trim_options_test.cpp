@@ -57,7 +57,7 @@ namespace rotorsweep::test {
 namespace {
 
 bool has_warning(const nlohmann::json& r, const std::string& text) {
-  for (const auto& w : r["summary"]["warnings"])
+  for (const auto& w : r["warnings"])
     if (w.get<std::string>().find(text) != std::string::npos) return true;
   return false;
 }
@@ -66,7 +66,7 @@ bool has_warning(const nlohmann::json& r, const std::string& text) {
 TEST(Warnings, UnusedAndSubstitutedInputsAndFallbacksAreReported) {
   auto plain = soft_inplane_trim();
   const auto ok = run_ok(plain);
-  EXPECT_TRUE(ok["summary"]["warnings"].empty()) << ok["summary"]["warnings"].dump();
+  EXPECT_TRUE(ok["warnings"].empty()) << ok["warnings"].dump();
 
   auto mach = soft_inplane_trim();
   mach["condition"]["tip_mach"] = 0.6;
@@ -84,7 +84,7 @@ TEST(Warnings, UnusedAndSubstitutedInputsAndFallbacksAreReported) {
   fallback["trim"]["tolerance"] = 1e-8;
   jobs::RunOptions opt;
   const auto rf = jobs::run_job(fallback, opt);
-  EXPECT_TRUE(has_warning(rf, "fell back on shooting")) << rf["summary"].dump();
+  EXPECT_TRUE(has_warning(rf, "fell back on shooting")) << rf.dump();
 }
 
 }  // namespace
