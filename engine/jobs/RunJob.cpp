@@ -218,8 +218,7 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
   topt.transient_periods = s.numerics.transient_periods;
   topt.samples = s.numerics.output_points;
   topt.fd_eps = s.numerics.fd_eps;
-  topt.method = s.numerics.shooting ? rotor::PeriodicMethod::kShooting
-                                    : rotor::PeriodicMethod::kHarmonicBalance;
+  topt.method = s.numerics.shooting ? PeriodicMethod::kShooting : PeriodicMethod::kHarmonicBalance;
   topt.balance_harmonics = s.numerics.balance_harmonics;
   topt.truncation_tolerance = s.numerics.truncation_tolerance;
   topt.balance_oversampling = s.numerics.balance_oversampling;

@@ -17,8 +17,7 @@ namespace {
 
 PeriodicSolverOptions solver_options(const TrimOptions& opt, PeriodicMethod method, double period) {
   PeriodicSolverOptions po;
-  po.method = method == PeriodicMethod::kShooting ? rotorsweep::PeriodicMethod::kShooting
-                                                  : rotorsweep::PeriodicMethod::kHarmonicBalance;
+  po.method = method;
   po.period = period;
   po.harmonics = opt.balance_harmonics;
   po.truncation_tolerance = opt.truncation_tolerance;

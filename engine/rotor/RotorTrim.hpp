@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/analysis/PeriodicSolver.hpp"
 #include "engine/core/CvodeIntegrator.hpp"
 #include "engine/core/Summary.hpp"
 #include "engine/rotor/PeriodicState.hpp"
@@ -32,11 +33,9 @@ struct TrimProblem {
   double beta1c_target = 0.0, beta1s_target = 0.0;  ///< rad
 };
 
-/// How the periodic orbit is found: harmonic balance (falls back on shooting when it does not
-/// converge) or Newton shooting on CVODE integrations over one revolution.
-enum class PeriodicMethod { kHarmonicBalance, kShooting };
-
 struct TrimOptions {
+  /// How the orbit is found: harmonic balance (falling back on shooting when it does not
+  /// converge) or Newton shooting on CVODE integrations over one revolution.
   PeriodicMethod method = PeriodicMethod::kHarmonicBalance;
   int balance_harmonics = 0;           ///< harmonics H of the balance; 0 = adaptive (16, 32, 64)
   double truncation_tolerance = 1e-7;  ///< adaptive balance: bound on the dropped harmonics, rad
