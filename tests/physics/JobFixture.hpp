@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "engine/jobs/RunJob.hpp"
 
@@ -32,6 +33,16 @@ inline nlohmann::json textbook_flap_job(double lock, double p, double mu) {
 inline nlohmann::json load_example(const std::string& name) {
   std::ifstream in(std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/" + name);
   return nlohmann::json::parse(in);
+}
+
+/// The seed-000 soft-in-plane rotor's in-vacuo rotating modes with the given blade dofs and
+/// hinge offset e (fraction of R).
+inline nlohmann::json modes_job(const std::vector<std::string>& dofs, double e) {
+  auto j = load_example("soft_inplane_mu03.job.json");
+  j["analysis"] = "modes";
+  j["rotor"]["blade"]["dofs"] = dofs;
+  j["rotor"]["blade"]["hinge_offset"] = e;
+  return j;
 }
 
 /// Runs a job and fails the test (with the error) unless it is ok.

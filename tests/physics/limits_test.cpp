@@ -13,14 +13,6 @@
 namespace rotorsweep::test {
 namespace {
 
-nlohmann::json modes_job(const std::vector<std::string>& dofs, double e) {
-  auto j = load_example("soft_inplane_mu03.job.json");
-  j["analysis"] = "modes";
-  j["rotor"]["blade"]["dofs"] = dofs;
-  j["rotor"]["blade"]["hinge_offset"] = e;
-  return j;
-}
-
 // Spring sizing against closed forms: tests/physics/rigid_blade_test.cpp (SpringSizing,
 // CentrifugalFrequency); the former check here, that each dof alone has its input
 // frequency, held by construction.

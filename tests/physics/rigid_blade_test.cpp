@@ -19,14 +19,6 @@ using structure::RigidBladeParams;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-nlohmann::json modes_job(const std::vector<std::string>& dofs, double e) {
-  auto j = load_example("soft_inplane_mu03.job.json");
-  j["analysis"] = "modes";
-  j["rotor"]["blade"]["dofs"] = dofs;
-  j["rotor"]["blade"]["hinge_offset"] = e;
-  return j;
-}
-
 double only_frequency(const nlohmann::json& r) {
   EXPECT_EQ(r.at("modes").size(), 1u);
   return r.at("modes")[0].at("frequency_per_rev").get<double>();
