@@ -33,16 +33,27 @@ class LaggedQuasiSteady {
     s.component = "aero";
     return s;
   }
-  /// Switching events: none (the model is smooth).
+  /// Switching events: none (the model is smooth; its one mode is 0).
   int num_events() const { return 0; }
+  int event_direction(int /*i*/) const { return 0; }
+  void events(const structure::PointKinematics&, const Eigen::Vector3d&, bool, const double*, int,
+              double*) const {}
+  int on_event(const structure::PointKinematics&, const Eigen::Vector3d&, bool, double*, int mode,
+               const int*) const {
+    return mode;
+  }
+  int initial_mode(const structure::PointKinematics&, const Eigen::Vector3d&, bool,
+                   const double*) const {
+    return 0;
+  }
 
   SectionLoads loads(const structure::PointKinematics& k, const Eigen::Vector3d& air, bool lifting,
-                     const double* s) const {
+                     const double* s, int /*mode*/) const {
     return base_.loads(k, air, lifting, s[0]);
   }
   /// alpha_e' (per rad of azimuth). Drag-only stations (lifting false) relax to zero.
   void derivative(const structure::PointKinematics& k, const Eigen::Vector3d& air, bool lifting,
-                  const double* s, double* sdot) const {
+                  const double* s, int /*mode*/, double* sdot) const {
     const double target = lifting ? base_.angle_of_attack(k, air) : 0.0;
     sdot[0] = (target - s[0]) / tau_;
   }

@@ -32,6 +32,10 @@ Monodromy compute_monodromy(const OdeSystem& sys, const Eigen::VectorXd& x0, dou
     integrators.push_back(std::make_unique<CvodeIntegrator>(*systems.back(), integ));
   }
 
+  // Every column starts from the mode of sys at x0 (a switching system): an integration leaves
+  // its system in the mode reached at its end.
+  const std::vector<int> mode0 = sys.mode();
+
   Monodromy out;
   out.matrix.setZero(n, n);
   std::vector<std::string> errors(n);
@@ -41,6 +45,7 @@ Monodromy compute_monodromy(const OdeSystem& sys, const Eigen::VectorXd& x0, dou
     try {
       VariationalSystem& vs = *systems[t];
       vs.set_seed_column(i);
+      vs.set_mode(mode0);
       const Eigen::VectorXd z = integrators[t]->integrate(0.0, vs.seed(x0, i), period);
       out.matrix.col(i) = z.tail(n);  // distinct columns: no race
     } catch (...) {                   // nothing may leave an OpenMP region

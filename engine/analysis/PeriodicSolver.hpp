@@ -39,6 +39,11 @@
 /// ("diverged"). Before Newton, up to `transient_periods` periods are integrated from the guess
 /// with p fixed, each one kept only if it lowered the periodicity defect: an unstable orbit
 /// (a multiplier outside the unit circle) is not driven away from by its own transient.
+/// Switching systems (ParametricSystem events): every integration stops at the switches and
+/// starts from the same discrete mode (the system's mode() when the solve starts); when the
+/// accepted run ends in another mode, that mode becomes the start (the orbit is periodic in
+/// the mode too). On return the system is in the orbit's mode at psi = 0. The balance and
+/// the equilibrium do not see events (they hold the system's current mode).
 ///
 /// **Equilibrium** (period 0, Equilibrium.cpp): f(0, x; p) = 0 and g(y(0, x; p), p) = 0 by
 /// KinsolSolver (modified Newton on a forward-difference Jacobian, steps fd_eps times the

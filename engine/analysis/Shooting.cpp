@@ -27,22 +27,35 @@ class ShootingMap {
     m_ = sys.num_parameters();
     k_ = sys.num_outputs();
     xq0_.resize(n_ + k_);
+    mode0_ = aug_.mode();
   }
   /// G at u; the output means into ybar. False when the integration fails or G is not finite.
   bool operator()(const Eigen::VectorXd& u, Eigen::VectorXd& G, Eigen::VectorXd& ybar) {
     aug_.set_parameters(u.tail(m_));
     xq0_.head(n_) = u.head(n_);
     xq0_.tail(k_).setZero();
+    aug_.set_mode(mode0_);  // a switching system: every run starts from the same mode
     try {
       integ_.integrate(0.0, xq0_, T_, xq1_);
     } catch (const PhysicsError&) {
+      aug_.set_mode(mode0_);
       return false;
     }
+    end_mode_ = aug_.mode();
+    aug_.set_mode(mode0_);
     G.resize(n_ + m_);
     G.head(n_) = xq1_.head(n_) - u.head(n_);
     ybar = xq1_.tail(k_) / T_;
     if (m_ > 0) sys_.constraints(ybar, u.tail(m_), G.tail(m_));
     return G.allFinite();
+  }
+  /// The discrete mode every run starts from, and the one the last run ended in (empty for a
+  /// system without modes): a periodic orbit of a switching system also returns to its mode.
+  const std::vector<int>& start_mode() const { return mode0_; }
+  const std::vector<int>& end_mode() const { return end_mode_; }
+  void set_start_mode(const std::vector<int>& m) {
+    mode0_ = m;
+    aug_.set_mode(m);
   }
 
  private:
@@ -52,6 +65,7 @@ class ShootingMap {
   double T_;
   int n_ = 0, m_ = 0, k_ = 0;
   Eigen::VectorXd xq0_, xq1_;
+  std::vector<int> mode0_, end_mode_;
 };
 
 }  // namespace
@@ -84,6 +98,7 @@ PeriodicOrbit solve_shooting(ParametricSystem& sys, const Eigen::VectorXd& x_gue
   u << x_guess, p_guess;
   int transients = 0, jacobians = 0, it = 0;
   double d = 0.0;
+  std::vector<int> u_end;  // the mode the run from u ended in
   if (!map(u, G, ybar)) {
     stop = "failed";
     why = "the integration from the guess failed";
@@ -91,25 +106,49 @@ PeriodicOrbit solve_shooting(ParametricSystem& sys, const Eigen::VectorXd& x_gue
     // Transient periods, each kept only if it lowered the periodicity defect (growing
     // transients of an unstable orbit would only carry the start away from it).
     double defect = scaled_max(G.head(n), ss);
+    u_end = map.end_mode();
     for (; transients < opt.transient_periods && !exceeded(); ++transients) {
       un = u;
-      un.head(n) += G.head(n);  // x(T)
-      if (!map(un, Gn, yn)) break;
-      const double dn = scaled_max(Gn.head(n), ss);
-      if (!(dn < defect)) break;
+      un.head(n) += G.head(n);  // x(T), in the mode the run from u ended in
+      const std::vector<int> kept_mode = map.start_mode();
+      map.set_start_mode(u_end);
+      const bool ok = map(un, Gn, yn);
+      const double dn = ok ? scaled_max(Gn.head(n), ss) : defect;
+      if (!(dn < defect)) {
+        map.set_start_mode(kept_mode);
+        break;
+      }
       u = un;
       G = Gn;
       ybar = yn;
       defect = dn;
+      u_end = map.end_mode();
     }
     d = scaled_max(G, fs);
   }
+  // A switching system: when the run from u ended in another mode than it started from,
+  // start from that one (the orbit is a fixed point of the mode as well as of x), with a
+  // fresh residual and Jacobian. False when that run failed.
+  bool have = false, fresh = false;
+  auto adopt_end_mode = [&] {
+    if (u_end == map.start_mode()) return true;
+    map.set_start_mode(u_end);
+    have = false;
+    if (!map(u, G, ybar)) {
+      stop = "failed";
+      why = "the integration from the mode the orbit ended in failed";
+      return false;
+    }
+    d = scaled_max(G, fs);
+    u_end = map.end_mode();
+    return true;
+  };
+  if (stop.empty()) adopt_end_mode();
 
   // Forward-difference steps: above the integration noise (sqrt(10 rtol)).
   const double fd = std::max(opt.fd_eps, std::sqrt(10.0 * opt.integ.rtol));
   Eigen::MatrixXd J(N, N);
   Eigen::FullPivLU<Eigen::MatrixXd> lu;
-  bool have = false, fresh = false;
   while (stop.empty() && d > opt.tolerance) {
     if (exceeded()) {
       stop = "budget";
@@ -172,8 +211,10 @@ PeriodicOrbit solve_shooting(ParametricSystem& sys, const Eigen::VectorXd& x_gue
     G = Gn;
     ybar = yn;
     d = dn;
+    u_end = map.end_mode();  // the accepted run was the last one
     if (rate > 0.25) have = false;
     fresh = false;
+    if (!adopt_end_mode()) break;
   }
 
   sol.converged = stop.empty() && d <= opt.tolerance;

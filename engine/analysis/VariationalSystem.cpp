@@ -54,6 +54,19 @@ int VariationalSystem::rhs(double psi, const Eigen::VectorXd& z, Eigen::VectorXd
   return 0;
 }
 
+int VariationalSystem::events(double psi, const Eigen::VectorXd& z, Eigen::VectorXd& g) {
+  x_ = z.head(n_);
+  return base_->events(psi, x_, g);
+}
+
+bool VariationalSystem::on_event(double psi, Eigen::VectorXd& z,
+                                 const std::vector<int>& triggered) {
+  x_ = z.head(n_);
+  const bool changed = base_->on_event(psi, x_, triggered);
+  if (changed) z.head(n_) = x_;
+  return changed;
+}
+
 std::unique_ptr<OdeSystem> VariationalSystem::clone() const {
   auto c = std::make_unique<VariationalSystem>(*base_, eps_);
   c->states_ = states_;

@@ -38,6 +38,17 @@ class VariationalSystem final : public OdeSystem {
   double period() const override { return base_->period(); }
   std::unique_ptr<OdeSystem> clone() const override;
 
+  /// The base system's switching events, on x (the first n states), and its mode, so that the
+  /// trajectory of a switching system is followed through its switches. phi is not jumped at
+  /// a switch (no saltation matrix): exact where the right-hand side is continuous across the
+  /// switch, an approximation otherwise.
+  int num_events() const override { return base_->num_events(); }
+  int event_direction(int i) const override { return base_->event_direction(i); }
+  int events(double psi, const Eigen::VectorXd& z, Eigen::VectorXd& g) override;
+  bool on_event(double psi, Eigen::VectorXd& z, const std::vector<int>& triggered) override;
+  std::vector<int> mode() const override { return base_->mode(); }
+  void set_mode(const std::vector<int>& m) override { base_->set_mode(m); }
+
   /// Base-system rhs evaluations made through this object.
   long base_evaluations() const { return base_evaluations_; }
 

@@ -39,8 +39,20 @@ class BoundSystem : public OdeSystem {
     return sys_->rhs(psi, x, p_, xdot, nullptr);
   }
   std::unique_ptr<OdeSystem> clone() const override {
-    return std::make_unique<BoundSystem>(sys_->clone(), p_, period_);
+    auto c = std::make_unique<BoundSystem>(sys_->clone(), p_, period_);
+    c->set_mode(mode());
+    return c;
   }
+  int num_events() const override { return sys_->num_events(); }
+  int event_direction(int i) const override { return sys_->event_direction(i); }
+  int events(double psi, const Eigen::VectorXd& x, Eigen::VectorXd& g) override {
+    return sys_->events(psi, x, p_, g);
+  }
+  bool on_event(double psi, Eigen::VectorXd& x, const std::vector<int>& triggered) override {
+    return sys_->on_event(psi, x, p_, triggered);
+  }
+  std::vector<int> mode() const override { return sys_->mode(); }
+  void set_mode(const std::vector<int>& m) override { sys_->set_mode(m); }
 
   const Eigen::VectorXd& parameters() const { return p_; }
   void set_parameters(const Eigen::VectorXd& p) { p_ = p; }
@@ -86,8 +98,25 @@ class OutputQuadratureSystem : public OdeSystem {
     return 0;
   }
   std::unique_ptr<OdeSystem> clone() const override {
-    return std::make_unique<OutputQuadratureSystem>(sys_->clone(), p_, period_, qscale_);
+    auto c = std::make_unique<OutputQuadratureSystem>(sys_->clone(), p_, period_, qscale_);
+    c->set_mode(mode());
+    return c;
   }
+  /// Events of the system on the first n states (the quadratures never switch).
+  int num_events() const override { return sys_->num_events(); }
+  int event_direction(int i) const override { return sys_->event_direction(i); }
+  int events(double psi, const Eigen::VectorXd& xq, Eigen::VectorXd& g) override {
+    x_ = xq.head(n_);
+    return sys_->events(psi, x_, p_, g);
+  }
+  bool on_event(double psi, Eigen::VectorXd& xq, const std::vector<int>& triggered) override {
+    x_ = xq.head(n_);
+    const bool changed = sys_->on_event(psi, x_, p_, triggered);
+    if (changed) xq.head(n_) = x_;
+    return changed;
+  }
+  std::vector<int> mode() const override { return sys_->mode(); }
+  void set_mode(const std::vector<int>& m) override { sys_->set_mode(m); }
 
   const Eigen::VectorXd& parameters() const { return p_; }
   void set_parameters(const Eigen::VectorXd& p) { p_ = p; }

@@ -56,6 +56,24 @@ class ParametricSystem {
     return false;
   }
 
+  /// \name Switching events, as OdeSystem's (see there), at fixed parameters p
+  /// The adapters of BoundSystem.hpp forward them, so that shooting's integrations stop at
+  /// the switches; the harmonic balance does not see them.
+  /// @{
+  virtual int num_events() const { return 0; }
+  virtual int event_direction(int /*i*/) const { return 0; }
+  virtual int events(double /*psi*/, const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*p*/,
+                     Eigen::VectorXd& /*g*/) {
+    return 0;
+  }
+  virtual bool on_event(double /*psi*/, Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*p*/,
+                        const std::vector<int>& /*triggered*/) {
+    return false;
+  }
+  virtual std::vector<int> mode() const { return {}; }
+  virtual void set_mode(const std::vector<int>& /*m*/) {}
+  /// @}
+
   /// An independent copy with its own workspace (rhs_count starts at 0).
   virtual std::unique_ptr<ParametricSystem> clone() const = 0;
 

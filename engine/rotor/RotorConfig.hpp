@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/aero/AeroParams.hpp"
+#include "engine/aero/RelayParams.hpp"
 #include "engine/inflow/InflowParams.hpp"
 #include "engine/structure/RigidBladeParams.hpp"
 
@@ -42,6 +43,9 @@ struct RotorConfig {
   /// constant in rad of azimuth.
   double section_lag_tau = 0.0;
   double inflow_lag_tau = 0.0;
+  /// Verification model with switching events: relay.tau > 0 replaces the section model by
+  /// aero::RelaySection (one state, two events and a mode per station).
+  aero::RelayParams relay;
 };
 
 /// The inputs of the rotor's right-hand side: passed with every call, never stored in the

@@ -15,6 +15,7 @@ namespace {
 
 aero::SectionModel make_section(const RotorConfig& c) {
   const aero::QuasiSteady qs(c.airfoil, c.aero, c.lock_number, c.blade.chord);
+  if (c.relay.tau > 0.0) return aero::RelaySection(qs, c.relay);
   if (c.section_lag_tau > 0.0) return aero::LaggedQuasiSteady(qs, c.section_lag_tau);
   return aero::QuasiSteadySection(qs);
 }
@@ -63,6 +64,7 @@ RotorModel::RotorModel(const RotorConfig& config)
   layout_.stations = static_cast<int>(stations_.size());
   layout_.aero = config_.aerodynamics ? aero::states_per_station(section_) : 0;
   layout_.inflow = config_.aerodynamics ? inflow::inflow_states(inflow_) : 0;
+  events_per_station_ = config_.aerodynamics ? aero::events_per_station(section_) : 0;
   if (layout_.inflow > 0 && S != config_.blades && config_.advance_ratio != 0.0)
     throw std::invalid_argument(
         "an inflow model with states in forward flight needs every blade simulated");
@@ -116,6 +118,7 @@ RotorWorkspace RotorModel::workspace() const {
   ws.blades.resize(layout_.blades);
   ws.blades_p.resize(layout_.blades);
   ws.blades_m.resize(layout_.blades);
+  ws.modes.assign(static_cast<std::size_t>(layout_.blades) * stations_.size(), 0);
   for (Eigen::VectorXd* v : {&ws.f0, &ws.fp, &ws.fm, &ws.xp, &ws.xm}) v->resize(size());
   return ws;
 }
@@ -178,8 +181,9 @@ int RotorModel::blade_pass(const Blade& blade, const Section& sec, const Inflow&
                                 -inf.lambda(st.r, psi_m, in.lambda_i, inflow_states));
       const int ao = layout_.aero_offset(m, static_cast<int>(k));
       const double* s = x.data() + ao;
-      const aero::SectionLoads L = sec.loads(pk, air, st.lifting, s);
-      if (layout_.aero > 0) sec.derivative(pk, air, st.lifting, s, xdot.data() + ao);
+      const int mode = ws.modes[m * stations_.size() + k];
+      const aero::SectionLoads L = sec.loads(pk, air, st.lifting, s, mode);
+      if (layout_.aero > 0) sec.derivative(pk, air, st.lifting, s, mode, xdot.data() + ao);
       f.noalias() += st.weight * (pk.J.transpose() * L.force);
       f.noalias() += (st.weight * L.moment) * pk.pitch_rate_dq.transpose();
       if (L.am_mass != 0.0) {

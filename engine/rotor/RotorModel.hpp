@@ -92,6 +92,28 @@ class RotorModel {
   /// Coefficient factor sigma a / gamma (blade force over I_beta Omega^2 / R -> C per blade).
   double coefficient_factor() const;
 
+  /// \name Switching events of the section model (RotorModelEvents.cpp)
+  /// Event i = (m K + k) e + j is event j of station k of simulated blade m (K stations, e
+  /// events per station); the station modes are ws.modes (m K + k), read by rhs() and
+  /// jacobian(). The model stays immutable: the modes live in the workspace.
+  /// @{
+  /// S K e, 0 for a smooth section model (or in vacuo).
+  int num_events() const { return layout_.blades * layout_.stations * events_per_station_; }
+  /// Direction filter of event i (OdeSystem::event_direction).
+  int event_direction(int i) const;
+  /// The event functions g (num_events() entries) at (psi, x) under ws.modes. 0 ok.
+  int events(double psi, const Eigen::VectorXd& x, const RotorInputs& in, Eigen::VectorXd& g,
+             RotorWorkspace& ws) const;
+  /// Updates ws.modes after the events `triggered` (num_events() entries, +1 / -1 / 0) at
+  /// (psi, x); a section model may reset the section states of a station that switched.
+  /// Returns whether x changed (a changed mode shows in ws.modes).
+  bool on_event(double psi, Eigen::VectorXd& x, const RotorInputs& in,
+                const std::vector<int>& triggered, RotorWorkspace& ws) const;
+  /// Sets ws.modes to the modes consistent with (psi, x) (the section model's initial_mode).
+  void initial_modes(double psi, const Eigen::VectorXd& x, const RotorInputs& in,
+                     RotorWorkspace& ws) const;
+  /// @}
+
  private:
   struct Station {
     double r, weight;
@@ -101,6 +123,11 @@ class RotorModel {
   int blade_pass(const Blade& blade, const Section& sec, const Inflow& inf, double psi, int m,
                  const Eigen::VectorXd& x, const RotorInputs& in, Eigen::VectorXd& xdot,
                  BladeContribution& c, RotorWorkspace& ws, bool keep) const;
+  /// Calls f(section, k, point kinematics, air velocity, lifting, section states) at every
+  /// station k of simulated blade m.
+  template <class F>
+  void for_each_station(double psi, int m, const Eigen::VectorXd& x, const RotorInputs& in,
+                        F&& f) const;
   template <class Inflow>
   void inflow_pass(const Inflow& inf, const Eigen::VectorXd& x,
                    const std::vector<BladeContribution>& blades, Eigen::VectorXd& xdot) const;
@@ -117,6 +144,7 @@ class RotorModel {
   std::vector<Station> stations_;
   StateLayout layout_;
   std::vector<StateInfo> states_;
+  int events_per_station_ = 0;
 };
 
 }  // namespace rotorsweep::rotor

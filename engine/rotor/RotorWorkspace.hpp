@@ -26,6 +26,9 @@ struct RotorWorkspace {
   std::vector<BladeContribution> blades;        ///< per simulated blade
   Eigen::VectorXd f0, fp, fm, xp, xm;           ///< structured-Jacobian scratch (n)
   std::vector<BladeContribution> blades_p, blades_m;
+  /// Discrete mode of every station of every simulated blade (m K + k; 0 for smooth section
+  /// models): the switching state of the trajectory this workspace's owner integrates.
+  std::vector<int> modes;
 };
 
 }  // namespace rotorsweep::rotor

@@ -59,8 +59,24 @@ class TrimSystem final : public ParametricSystem {
     return model_->jacobian(psi, x, inputs(p), eps, A, ws_, rhs_count_);
   }
   std::unique_ptr<ParametricSystem> clone() const override {
-    return std::make_unique<TrimSystem>(model_, problem_, base_);
+    auto c = std::make_unique<TrimSystem>(model_, problem_, base_);
+    c->ws_.modes = ws_.modes;
+    return c;
   }
+  /// The section model's switching events (RotorModel::events); the mode is the
+  /// workspace's station modes.
+  int num_events() const override { return model_->num_events(); }
+  int event_direction(int i) const override { return model_->event_direction(i); }
+  int events(double psi, const Eigen::VectorXd& x, const Eigen::VectorXd& p,
+             Eigen::VectorXd& g) override {
+    return model_->events(psi, x, inputs(p), g, ws_);
+  }
+  bool on_event(double psi, Eigen::VectorXd& x, const Eigen::VectorXd& p,
+                const std::vector<int>& triggered) override {
+    return model_->on_event(psi, x, inputs(p), triggered, ws_);
+  }
+  std::vector<int> mode() const override { return ws_.modes; }
+  void set_mode(const std::vector<int>& m) override { ws_.modes = m; }
 
   /// The inputs for parameters p.
   RotorInputs inputs(const Eigen::VectorXd& p) const {
