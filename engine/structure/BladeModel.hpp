@@ -10,6 +10,14 @@
 ///   void point(r, y, pose, PointKinematics&) const        kinematics of a station point
 ///   void structural(pose, q, q', M, f) const              M q'' = f + Q_aero
 ///   void inertial_resultant(pose, q'', F, M) const        sum of m a (root loads)
+///   std::optional<StructuralMatrices> linearize(q, q', PitchInput) const
+///                                                         in-vacuo M, G, K about (q, q')
+///
+/// `linearize` gives the mass, velocity (gyroscopic and damping) and stiffness matrices of
+/// the in-vacuo structural equations about a state and pitch, in the coordinates q and the
+/// units of StructuralMatrices.hpp (over I_beta, I_beta Omega, I_beta Omega^2), or nullopt for
+/// a model that has no analytic linearization (the rotor then differences its right-hand
+/// side, as it does for the aerodynamics and inflow).
 ///
 /// A pose is evaluated once per blade and instant and every station's kinematics (position,
 /// velocity, Jacobians dp/dq, section frame, local pitch) come from it, point by point: for
@@ -17,6 +25,7 @@
 /// deflection, and each station's kinematics its own. The rotor visits the variant once per
 /// blade evaluation.
 
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -30,6 +39,18 @@ using BladeModel = std::variant<RigidBlade>;
 
 inline int num_dofs(const BladeModel& b) {
   return std::visit([](const auto& m) { return m.num_dofs(); }, b);
+}
+
+/// The in-vacuo structural matrices of the blade about (q, q') at the pitch input, or
+/// nullopt when the model has none.
+inline std::optional<StructuralMatrices> linearize(const BladeModel& b, const Eigen::VectorXd& q,
+                                                   const Eigen::VectorXd& qd,
+                                                   const PitchInput& pitch) {
+  return std::visit(
+      [&](const auto& m) -> std::optional<StructuralMatrices> {
+        return m.linearize(DofVec(q), DofVec(qd), pitch);
+      },
+      b);
 }
 
 /// Name, family, unit and finite-difference scale of coordinate i (rates: is_rate).

@@ -35,6 +35,7 @@
 
 #include "engine/structure/BladeKinematics.hpp"
 #include "engine/structure/RigidBladeParams.hpp"
+#include "engine/structure/StructuralMatrices.hpp"
 
 namespace rotorsweep::structure {
 
@@ -77,6 +78,13 @@ class RigidBlade {
   void inertial_resultant(const BladePose& pose, const DofVec& qdd, Vec3& force,
                           Vec3& moment) const;
 
+  /// In-vacuo mass, velocity and stiffness matrices about (q, q') at the pitch input, moving
+  /// with the free acceleration (StructuralMatrices.hpp), analytic for both models: exact
+  /// kinematics from the derivatives of T = Ry(-beta) Rz(-zeta) Rx(theta) up to third order,
+  /// small_angle from its Taylor coefficients; springs with the pitch derivatives of the
+  /// Ormiston-Hodges matrix. Always available (the family's member returns an optional).
+  StructuralMatrices linearize(const DofVec& q, const DofVec& qd, const PitchInput& pitch) const;
+
   /// Spring constants (per unit angle, over I_beta Omega^2): flap, lag, torsion.
   const std::array<double, 3>& springs() const { return spring_; }
 
@@ -111,6 +119,12 @@ class RigidBlade {
   void exact_point(const BladePose& pose, double s, double y, double cos_twist, double sin_twist,
                    Vec3& p, Mat3& Pa, Vec3& hess_rate, Mat3& section) const;
   Vec3 spring_force(const Vec3& a) const;  ///< -dV/da in angle space
+  /// d(spring_force)/da (3 x 3, angle space), with the second pitch derivative of K(theta).
+  Mat3 spring_force_jacobian(const Vec3& a) const;
+  /// Angle-space derivatives of the inertial generalized force g(a, a', a'') (M q'' - f =
+  /// A^T g - springs - dampers): d/da'' (mass), d/da', d/da at the given angles and rates.
+  void inertia_jacobians(const BladePose& pose, const Vec3& accel, Mat3& dg_dacc, Mat3& dg_drate,
+                         Mat3& dg_da) const;
 
   RigidBladeParams params_;
   int ndof_ = 0;
