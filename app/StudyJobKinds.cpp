@@ -26,6 +26,62 @@ void check_bool(const nlohmann::json& spec, const char* name) {
   if (it != spec.end() && !it->is_boolean()) throw SpecError(std::string("/") + name, "a boolean");
 }
 
+/// The test kind's run: sleeps and burns as asked; stops like an engine job whose budget is
+/// spent (failed, "budget exceeded ...") once the context's time limit or stop request is hit.
+nlohmann::json run_test_job(const nlohmann::json& spec, const sched::JobRunContext& context) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto spent = [&] {
+    if (context.stop && context.stop->load()) return "stop request";
+    if (context.timeout_s > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
+            context.timeout_s)
+      return "wall time";
+    return "";
+  };
+  const double x = spec.at("x").get<double>();
+  if (spec.at("throw").get<bool>())
+    throw std::runtime_error("testjob: asked to throw at x=" + spec["x"].dump());
+  const auto sleep_end = t0 + std::chrono::milliseconds(spec.at("sleep_ms").get<int>());
+  std::string why;
+  while (std::chrono::steady_clock::now() < sleep_end && (why = spent()).empty()) {
+    std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(
+        std::chrono::milliseconds(5), sleep_end - std::chrono::steady_clock::now()));
+  }
+  // CPU-bound work: a deterministic recurrence until burn_ms of wall time have passed.
+  double acc = 0;
+  const auto burn = std::chrono::milliseconds(spec.at("burn_ms").get<int>());
+  while (why.empty() && std::chrono::steady_clock::now() - t0 < burn && (why = spent()).empty()) {
+    for (int i = 0; i < 10000; ++i) acc = std::sin(acc + 1e-3 * i);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json summary = {{"termination", "ok"},  {"message", ""},
+                            {"iterations", 1},      {"rhs_evaluations", 0},
+                            {"residual_norm", 0.0}, {"wall_s", wall + 0.0 * acc}};
+  if (!why.empty()) {
+    summary["termination"] = "budget";
+    return nlohmann::json{{"schema", "rotorsweep.result/1"},
+                          {"status", "failed"},
+                          {"error", "budget exceeded (" + why + ")"},
+                          {"analysis", spec["analysis"]},
+                          {"summary", summary}};
+  }
+  if (spec.at("fail").get<bool>()) {
+    summary["termination"] = "max_iterations";
+    return nlohmann::json{{"schema", "rotorsweep.result/1"},
+                          {"status", "failed"},
+                          {"error", "testjob: asked to fail at x=" + spec["x"].dump()},
+                          {"analysis", spec["analysis"]},
+                          {"summary", summary}};
+  }
+  return nlohmann::json{{"schema", "rotorsweep.result/1"},
+                        {"status", "ok"},
+                        {"analysis", spec["analysis"]},
+                        {"echo", spec},
+                        {"value", x * x},
+                        {"modes", {{{"label", "m1"}, {"sigma", -x}}}},
+                        {"summary", summary}};
+}
+
 }  // namespace
 
 nlohmann::json normalized_engine_job(const nlohmann::json& spec) {
@@ -49,6 +105,13 @@ sched::JobKind engine_job_kind() {
   k.run = [](const nlohmann::json& spec, int omp_threads) {
     jobs::RunOptions options;
     options.omp_threads = omp_threads;
+    return jobs::run_job(spec, options);
+  };
+  k.run_in_context = [](const nlohmann::json& spec, const sched::JobRunContext& context) {
+    jobs::RunOptions options;
+    options.omp_threads = context.omp_threads;
+    options.max_wall_s = context.timeout_s;
+    options.cancel = context.stop;
     return jobs::run_job(spec, options);
   };
   k.info = jobs::engine_info();
@@ -79,39 +142,8 @@ sched::JobKind test_job_kind() {
     if (!out.contains("analysis")) out["analysis"] = "echo";
     return out;
   };
-  k.run = [](const nlohmann::json& spec, int) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const double x = spec.at("x").get<double>();
-    if (spec.at("throw").get<bool>())
-      throw std::runtime_error("testjob: asked to throw at x=" + spec["x"].dump());
-    std::this_thread::sleep_for(std::chrono::milliseconds(spec.at("sleep_ms").get<int>()));
-    // CPU-bound work: a deterministic recurrence until burn_ms of wall time have passed.
-    double acc = 0;
-    const auto burn = std::chrono::milliseconds(spec.at("burn_ms").get<int>());
-    while (std::chrono::steady_clock::now() - t0 < burn) {
-      for (int i = 0; i < 10000; ++i) acc = std::sin(acc + 1e-3 * i);
-    }
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    nlohmann::json summary = {{"termination", "ok"},  {"message", ""},
-                              {"iterations", 1},      {"rhs_evaluations", 0},
-                              {"residual_norm", 0.0}, {"wall_s", wall + 0.0 * acc}};
-    if (spec.at("fail").get<bool>()) {
-      summary["termination"] = "max_iterations";
-      return nlohmann::json{{"schema", "rotorsweep.result/1"},
-                            {"status", "failed"},
-                            {"error", "testjob: asked to fail at x=" + spec["x"].dump()},
-                            {"analysis", spec["analysis"]},
-                            {"summary", summary}};
-    }
-    return nlohmann::json{{"schema", "rotorsweep.result/1"},
-                          {"status", "ok"},
-                          {"analysis", spec["analysis"]},
-                          {"echo", spec},
-                          {"value", x * x},
-                          {"modes", {{{"label", "m1"}, {"sigma", -x}}}},
-                          {"summary", summary}};
-  };
+  k.run = [](const nlohmann::json& spec, int) { return run_test_job(spec, {}); };
+  k.run_in_context = run_test_job;
   k.info = {{"version", "testjob"}, {"model_version", "testjob-1"}};
   return k;
 }

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "scheduler/JobRunContext.hpp"
+
 namespace rotorsweep::sched {
 
 /// One job kind, selected by the "schema" member of a job spec (e.g. "rotorsweep.job/1").
@@ -29,6 +31,11 @@ struct JobKind {
   /// exception means the job failed with the exception's message. Must be reentrant: several
   /// workers call it at once.
   std::function<nlohmann::json(const nlohmann::json& spec, int omp_threads)> run;
+  /// Optional: run() with the job's time limit and the sweep's stop request
+  /// (JobRunContext). When set the scheduler calls it instead of run(); a kind whose solvers
+  /// honour them stops a runaway job within about a second of its limit or of Ctrl-C.
+  std::function<nlohmann::json(const nlohmann::json& spec, const JobRunContext& context)>
+      run_in_context;
   /// Build and library facts recorded in each result's provenance (version, model_version,
   /// git_commit, git_dirty, compiler, cxx_flags, build_type, libraries {...}). Missing
   /// members are filled from the scheduler's own build facts.

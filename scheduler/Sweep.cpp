@@ -43,10 +43,11 @@ struct Outcome {
   bool threw = false;
 };
 
-Outcome run_once(const JobKind& kind, const nlohmann::json& spec, int omp_threads) {
+Outcome run_once(const JobKind& kind, const nlohmann::json& spec, const JobRunContext& context) {
   Outcome out;
   try {
-    out.result = kind.run(spec, omp_threads);
+    out.result = kind.run_in_context ? kind.run_in_context(spec, context)
+                                     : kind.run(spec, context.omp_threads);
   } catch (const std::exception& e) {
     out.threw = true;
     out.status = "failed";
@@ -333,6 +334,12 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path,
   CostEta eta(class_jobs);
 
   std::atomic<std::size_t> next{0};
+  // Set once an interrupt arrived: running jobs of kinds that honour it stop at once.
+  std::atomic<bool> stop{false};
+  JobRunContext context;
+  context.omp_threads = report.omp_threads;
+  context.timeout_s = std::max(0.0, options_.timeout_s);
+  context.stop = &stop;
   std::atomic<std::uint64_t> done{0};
   std::atomic<std::uint64_t> failed{0};
   std::atomic<int> running_workers{0};
@@ -371,7 +378,7 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path,
       const auto wall0 = std::chrono::steady_clock::now();
       const double cpu0 = thread_cpu_seconds();
       record.started_at = now_iso8601_utc();
-      outcome = run_once(kind, normalized, report.omp_threads);
+      outcome = run_once(kind, normalized, context);
       record.ended_at = now_iso8601_utc();
       record.cpu_s = thread_cpu_seconds() - cpu0;
       record.wall_s =
@@ -382,10 +389,12 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path,
       outcome.status = "failed";
       outcome.error = "normalize() is not deterministic: the key changed between plan and run";
     }
-    if (options_.timeout_s > 0 && record.wall_s > options_.timeout_s && outcome.status == "ok") {
-      outcome.status = "timeout";
-      outcome.error = "timeout: the job ran " + std::to_string(record.wall_s) + " s, limit " +
+    if (options_.timeout_s > 0 && record.wall_s > options_.timeout_s) {
+      // Ok but late, or stopped by its budget at the limit: both are timeouts.
+      outcome.error = (outcome.status == "ok" ? "the job ran " : "stopped after ") +
+                      std::to_string(record.wall_s) + " s, limit " +
                       std::to_string(options_.timeout_s) + " s";
+      outcome.status = "timeout";
     }
     // Timing is provenance: keep it out of the physics JSON.
     if (auto summary = outcome.result.find("summary");
@@ -417,6 +426,9 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path,
         record.status = "failed";
         record.error = e.what();
       }
+      // A job that did not succeed once the interrupt came was (likely) stopped by it: that is
+      // not a property of its spec, so it is neither stored nor counted (the next run does it).
+      if (stop.load() && record.status != "ok") break;
       if (record.status != "ok") {
         std::lock_guard<std::mutex> lock(mutex);
         failures.push_back({point.index, study.describe(point.index), point.key, record.status,
@@ -443,7 +455,8 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path,
     {
       std::unique_lock<std::mutex> lock(mutex);
       while (running_workers.load() > 0) {
-        changed.wait_for(lock, std::chrono::milliseconds(100));
+        changed.wait_for(lock, std::chrono::milliseconds(50));
+        if (interrupt_requested()) stop = true;
         lock.unlock();
         progress.update(done.load(), failed.load());
         lock.lock();

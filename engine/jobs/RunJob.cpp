@@ -11,6 +11,7 @@
 #include "engine/analysis/Harmonics.hpp"
 #include "engine/analysis/PeriodicSolver.hpp"
 #include "engine/analysis/SampledMonodromy.hpp"
+#include "engine/core/Budget.hpp"
 #include "engine/core/KinsolSolver.hpp"
 #include "engine/core/SpecError.hpp"
 #include "engine/core/Units.hpp"
@@ -169,7 +170,8 @@ Eigen::VectorXd equilibrium(OdeSystem& model, const NumericsSpec& n, Summary& su
   return x;
 }
 
-json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
+json run_analysis(const JobSpec& s, const RunOptions& opt, const Budget& budget, Summary& summary) {
+  const Budget* limit = budget.max_wall_s > 0.0 || budget.cancel ? &budget : nullptr;
   json out;
   rotor::RotorConfig cfg = rotor_config(s);
 
@@ -211,6 +213,7 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
   guess.theta1s = s.trim.theta1s;
   rotor::TrimOptions topt;
   topt.integ = integrator_options(s.numerics);
+  topt.integ.budget = limit;
   // One Newton problem: the trim's settings govern it when controls are trimmed, the
   // periodic solve's otherwise (each loosens as well as tightens: the schema's meaning).
   topt.tolerance = problem.wind_tunnel ? s.trim.tolerance : s.numerics.periodic_tolerance;
@@ -258,6 +261,7 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
     } else {
       FloquetOptions fo;
       fo.integ = integrator_options(s.numerics);
+      fo.integ.budget = limit;
       fo.fd_eps = s.numerics.fd_eps;
       fo.threads = job_threads(s, opt);
       r = floquet(ode, trim.x0, fo);
@@ -310,7 +314,11 @@ nlohmann::json run_job(const nlohmann::json& spec, const RunOptions& options) {
                  {"engine", {{"version", engine_version()}, {"model_version", model_version()}}}};
   Summary summary;
   try {
-    json physics = run_analysis(s, options, summary);
+    Budget budget;  // the job's wall time and stop request, checked inside the solvers
+    budget.start = t0;
+    budget.max_wall_s = options.max_wall_s;
+    budget.cancel = options.cancel;
+    json physics = run_analysis(s, options, budget, summary);
     result["status"] = "ok";
     result.update(physics);
   } catch (const SpecError&) {

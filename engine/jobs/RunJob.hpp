@@ -2,6 +2,7 @@
 /// \file RunJob.hpp
 /// A job is a pure function: JSON spec -> JSON result (rotorsweep.result/1).
 
+#include <atomic>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -10,6 +11,12 @@ namespace rotorsweep::jobs {
 /// How a job may run. Never part of the physics: results do not depend on it.
 struct RunOptions {
   int omp_threads = 1;  ///< OpenMP threads a job may use inside (monodromy columns)
+  /// Wall-clock seconds the job may take (a budget the integrators and Newton loops check);
+  /// 0 = unlimited. A job past it ends with "status": "failed", error "budget exceeded (wall
+  /// time): ...".
+  double max_wall_s = 0.0;
+  /// Stop request from another thread (an interrupt), or null; ends the job like max_wall_s.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Checks a job spec against schemas/job.schema.json and the engine's semantic rules.

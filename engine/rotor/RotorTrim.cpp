@@ -24,6 +24,7 @@ PeriodicSolverOptions solver_options(const TrimOptions& opt, PeriodicMethod meth
   po.oversampling = opt.balance_oversampling;
   po.aliasing_tolerance = opt.aliasing_tolerance;
   po.integ = opt.integ;
+  if (opt.integ.budget != nullptr) po.budget = *opt.integ.budget;  // the job's limits, every loop
   po.transient_periods = opt.transient_periods;
   po.tolerance = opt.tolerance;
   po.max_iterations = method == PeriodicMethod::kHarmonicBalance && opt.balance_max_iterations > 0
