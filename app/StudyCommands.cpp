@@ -16,6 +16,7 @@
 #include "scheduler/JobKey.hpp"
 #include "scheduler/OutputSelector.hpp"
 #include "scheduler/QueryResult.hpp"
+#include "scheduler/ReadOnlyQuery.hpp"
 #include "scheduler/Store.hpp"
 #include "scheduler/StoreSchema.hpp"
 #include "scheduler/Study.hpp"
@@ -317,7 +318,7 @@ int query_command(const StoreArgs& input) {
   sched::Store store = sched::Store::open_read_only(args.db);  // SQLITE_OPEN_READONLY
   sched::QueryResult rows;
   try {
-    rows = sched::QueryResult::run(store.db(), args.sql);
+    rows = sched::run_read_only_query(store.db(), args.sql);  // reads only, one statement
   } catch (const std::exception& e) {
     std::cerr << "rotorsweep: query failed: " << e.what() << "\n";
     return 2;

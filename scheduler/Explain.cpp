@@ -8,6 +8,7 @@
 #include <map>
 
 #include "scheduler/CanonicalJson.hpp"
+#include "scheduler/JsonInput.hpp"
 #include "scheduler/JsonPointerToken.hpp"
 #include "scheduler/Sha256.hpp"
 
@@ -41,8 +42,8 @@ StudyExplanation explain_study(const Sweep& sweep, const JobKindRegistry& kinds,
         "ORDER BY updated_at DESC LIMIT ?");
     st.bind(1, kind).bind(2, static_cast<std::int64_t>(max_candidates));
     while (st.step()) {
-      list.push_back(
-          {st.column_text(0), st.column_text(1), nlohmann::json::parse(st.column_text(2))});
+      list.push_back({st.column_text(0), st.column_text(1),
+                      parse_json_input(st.column_text(2), "jobs.spec of " + st.column_text(0))});
     }
     return list;
   };

@@ -6,6 +6,7 @@
 
 #include "rotorsweep/BuildInfo.hpp"
 #include "scheduler/CanonicalJson.hpp"
+#include "scheduler/JsonInput.hpp"
 #include "scheduler/Sha256.hpp"
 #include "scheduler/SpecDifference.hpp"
 #include "scheduler/StoreSchema.hpp"
@@ -58,7 +59,41 @@ Store::Store(Store&&) noexcept = default;
 Store& Store::operator=(Store&&) noexcept = default;
 Store::~Store() { rollback(); }
 
+namespace {
+
+/// Refuses, before anything is written, an existing non-empty file that is not a rotorsweep
+/// store: another application's SQLite database (tables but no schema_migrations) or a file
+/// that is no SQLite database at all. Opening it for writing would add our tables and switch
+/// its journal to WAL.
+void refuse_foreign_database(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) || std::filesystem::file_size(path, ec) == 0 || ec) return;
+  std::string tables;
+  bool ours = false;
+  try {
+    Database probe(path, Database::Mode::read_only);
+    Statement st = probe.prepare("SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY 1");
+    while (st.step()) {
+      const std::string name = st.column_text(0);
+      if (name == "schema_migrations") ours = true;
+      if (tables.size() < 200) tables += (tables.empty() ? "" : ", ") + name;
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error("\"" + path + "\" is not a rotorsweep store (" + e.what() +
+                             "); nothing was written to it");
+  }
+  if (!tables.empty() && !ours) {
+    throw std::runtime_error("\"" + path +
+                             "\" is another application's SQLite database, not a rotorsweep "
+                             "store (tables: " +
+                             tables + "); nothing was written to it; give --db a new file");
+  }
+}
+
+}  // namespace
+
 Store Store::open_for_writing(const std::string& path, int busy_timeout_ms) {
+  refuse_foreign_database(path);
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   Store store(std::make_unique<Database>(path, Database::Mode::read_write, busy_timeout_ms));
@@ -228,8 +263,8 @@ void Store::keep_definition(const Study& study, std::int64_t study_id, const std
   old.bind(1, study_id);
   if (!old.step()) return;
   nlohmann::json changes = nlohmann::json::array();
-  for (const SpecDifference& d :
-       spec_differences(nlohmann::json::parse(old.column_text(1)), study.definition())) {
+  for (const SpecDifference& d : spec_differences(
+           parse_json_input(old.column_text(1), "studies.definition"), study.definition())) {
     changes.push_back({{"path", d.pointer},
                        {"old", d.from ? *d.from : nlohmann::json()},
                        {"new", d.to ? *d.to : nlohmann::json()},
@@ -265,7 +300,7 @@ std::optional<StoredStudy> Store::find_study(const std::string& name) {
   if (!st.step()) return std::nullopt;
   StoredStudy out;
   out.study_id = st.column_int(0);
-  out.definition = nlohmann::json::parse(st.column_text(1));
+  out.definition = parse_json_input(st.column_text(1), "studies.definition of " + name);
   out.definition_hash = st.column_text(2);
   out.view_name = st.column_text(3);
   out.last_run_id = st.column_type(4) == SQLITE_NULL ? 0 : st.column_int(4);

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "scheduler/CanonicalJson.hpp"
+#include "scheduler/JsonInput.hpp"
 #include "scheduler/JsonPointerToken.hpp"
 #include "scheduler/Sha256.hpp"
 #include "scheduler/StudyValidation.hpp"
@@ -35,9 +36,9 @@ nlohmann::json read_json_file(const std::filesystem::path& path, const std::stri
   std::stringstream text;
   text << in.rdbuf();
   try {
-    return nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    fail(pointer, "\"" + path.string() + "\" is not valid JSON (" + e.what() + ")");
+    return parse_json_input(text.str(), "\"" + path.string() + "\"");
+  } catch (const JsonInputError& e) {
+    fail(pointer, e.what());
   }
 }
 
@@ -54,13 +55,7 @@ Study Study::load(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot read the study file");
   std::stringstream text;
   text << in.rdbuf();
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
-  }
-  return from_json(doc, path);
+  return from_json(parse_json_input(text.str(), path), path);
 }
 
 Study Study::from_json(const nlohmann::json& document, const std::string& study_path) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "scheduler/JsonInput.hpp"
 #include "scheduler/OutputSelector.hpp"
 #include "scheduler/SchemaPath.hpp"
 
@@ -57,9 +58,9 @@ StudyTable export_study(Store& store, const std::string& name, const JobKindRegi
   if (!st.step()) throw std::runtime_error("no study \"" + name + "\" in the database");
   const std::int64_t study_id = st.column_int(0);
   const std::string description = st.is_null(1) ? "" : st.column_text(1);
-  const nlohmann::json definition = nlohmann::json::parse(st.column_text(2));
-  const nlohmann::json axes = nlohmann::json::parse(st.column_text(3));
-  const nlohmann::json outputs = nlohmann::json::parse(st.column_text(4));
+  const nlohmann::json definition = parse_json_input(st.column_text(2), "studies.definition");
+  const nlohmann::json axes = parse_json_input(st.column_text(3), "studies.axes");
+  const nlohmann::json outputs = parse_json_input(st.column_text(4), "studies.outputs");
   const std::string view = st.column_text(5);
 
   const JobKind* kind = nullptr;
