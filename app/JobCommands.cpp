@@ -35,7 +35,7 @@ int run_job_file(const std::string& path, int threads) {
   return 0;
 }
 
-int validate_file(const std::string& path) {
+int validate_file(const std::string& path, const std::string& ref_root, std::uint64_t max_points) {
   const nlohmann::json doc = read_json_file(path);
   const std::string schema = doc.is_object() ? doc.value("schema", "") : "";
   if (schema == "rotorsweep.study/1") {
@@ -43,10 +43,11 @@ int validate_file(const std::string& path) {
     // job, and every output selector against the result schema of the kinds met.
     sched::SweepPlan plan;
     try {
-      const sched::Study study = sched::Study::from_json(doc, path);
+      const sched::Study study = sched::Study::from_json(doc, path, ref_root);
       const sched::JobKindRegistry kinds = study_job_kinds();
       sched::SweepOptions options;
       options.progress = sched::ProgressMode::none;
+      options.max_points = max_points;
       plan = sched::Sweep(kinds, options).plan(study, "");
     } catch (const std::runtime_error& e) {
       std::cerr << "rotorsweep: invalid study " << path << ": " << e.what() << "\n";
@@ -97,8 +98,17 @@ void add_job_commands(CLI::App& cli, int& exit_code) {
 
   auto* val = cli.add_subcommand("validate", "check a job or a study against its schema");
   auto val_file = std::make_shared<std::string>();
+  auto val_root = std::make_shared<std::string>();
   val->add_option("FILE", *val_file, "job or study file")->required();
-  val->callback([&exit_code, val_file] { exit_code = validate_file(*val_file); });
+  val->add_option("--ref-root", *val_root,
+                  "folder a study's base \"$ref\" must stay inside (default: the working "
+                  "directory)");
+  auto val_max = std::make_shared<std::uint64_t>(10'000'000);
+  val->add_option("--max-points", *val_max,
+                  "largest study product planned, points before excludes (0: no limit)");
+  val->callback([&exit_code, val_file, val_root, val_max] {
+    exit_code = validate_file(*val_file, *val_root, *val_max);
+  });
 
   auto* inf = cli.add_subcommand("info", "version, models and library versions");
   inf->callback([&exit_code] {

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -28,6 +29,10 @@ namespace rotorsweep::app {
 namespace {
 
 constexpr std::size_t kMaxListedFailures = 50;
+constexpr const char* kMaxPointsHelp =
+    "largest study product planned, points before excludes (default 10000000; 0: no limit)";
+constexpr const char* kRefRootHelp =
+    "folder a study's base \"$ref\" must stay inside (default: the working directory)";
 
 /// Options of `run` (and of `explain`, which shares the study and database ones).
 struct RunArgs {
@@ -42,6 +47,8 @@ struct RunArgs {
   int retries = 0;
   std::string tag;
   std::size_t limit = 5;
+  std::uint64_t max_points = 10'000'000;  ///< largest product planned (--max-points)
+  std::string ref_root;  ///< confines the study's base "$ref" ("" = the working directory)
 };
 
 /// Options of `status`, `query`, `export`, `spec`.
@@ -61,9 +68,10 @@ struct StoreArgs {
 std::string default_db(const sched::Study& study) { return "results/" + study.name() + ".sqlite"; }
 
 /// Loads a study or prints why not; nullptr means exit 2.
-std::unique_ptr<sched::Study> load_study(const std::string& path) {
+std::unique_ptr<sched::Study> load_study(const std::string& path,
+                                         const std::string& ref_root = "") {
   try {
-    return std::make_unique<sched::Study>(sched::Study::load(path));
+    return std::make_unique<sched::Study>(sched::Study::load(path, ref_root));
   } catch (const std::exception& e) {
     std::cerr << "rotorsweep: invalid study " << path << ": " << e.what() << "\n";
     return nullptr;
@@ -146,7 +154,7 @@ void warn_null_outputs(const sched::Study& study, const std::string& db, const s
 }
 
 int run_command(const RunArgs& args) {
-  const auto study = load_study(args.study);
+  const auto study = load_study(args.study, args.ref_root);
   if (!study) return 2;
   const std::string db = args.db.empty() ? default_db(*study) : args.db;
   sched::SweepOptions options;
@@ -155,6 +163,7 @@ int run_command(const RunArgs& args) {
   options.retry_failed = args.retry_failed;
   options.dry_run = args.dry_run;
   options.timeout_s = args.timeout_s;
+  options.max_points = args.max_points;
   options.retries = args.retries;
   options.user_tag = args.tag;
   options.command_line = sched::process_command_line();
@@ -430,12 +439,13 @@ std::string value_text(const std::optional<nlohmann::json>& v) {
 }
 
 int explain_command(const RunArgs& args) {
-  const auto study = load_study(args.study);
+  const auto study = load_study(args.study, args.ref_root);
   if (!study) return 2;
   const std::string db = args.db.empty() ? default_db(*study) : args.db;
   const sched::JobKindRegistry kinds = study_job_kinds();
   sched::SweepOptions options;
   options.progress = sched::ProgressMode::none;
+  options.max_points = args.max_points;
   sched::Sweep sweep(kinds, options);
   sched::StudyExplanation e;
   try {
@@ -488,6 +498,34 @@ void guarded(int& exit_code, F&& body) {
   }
 }
 
+/// A number option that must be finite and >= 0 (CLI11's NonNegativeNumber lets nan through).
+CLI::Validator finite_non_negative() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          return "not a number: " + text;
+        }
+        if (used != text.size() || !std::isfinite(v) || v < 0) {
+          return "a finite number >= 0 is required, not " + text;
+        }
+        return "";
+      },
+      "NUMBER >= 0");
+}
+
+/// An unsigned count option: "-1" would wrap around to a huge count.
+CLI::Validator no_minus_sign() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        return text.find('-') == std::string::npos ? "" : "a count >= 0 is required, not " + text;
+      },
+      "COUNT >= 0");
+}
+
 }  // namespace
 
 void add_study_commands(CLI::App& cli, int& exit_code) {
@@ -504,11 +542,13 @@ void add_study_commands(CLI::App& cli, int& exit_code) {
   run->add_option("--progress", run_args->progress, "auto, bar, plain or none")
       ->check(CLI::IsMember({"auto", "bar", "plain", "none"}));
   run->add_option("--timeout", run_args->timeout_s,
-                  "per-job limit in seconds, judged when the job returns (0: none)")
-      ->check(CLI::NonNegativeNumber);
+                  "per-job limit in seconds: the solvers stop a job at it (0: none)")
+      ->check(finite_non_negative());
   run->add_option("--retries", run_args->retries, "extra attempts for jobs that throw")
       ->check(CLI::Range(0, 100));
   run->add_option("--tag", run_args->tag, "a note stored with the run");
+  run->add_option("--ref-root", run_args->ref_root, kRefRootHelp);
+  run->add_option("--max-points", run_args->max_points, kMaxPointsHelp)->check(no_minus_sign());
   run->callback(
       [&exit_code, run_args] { guarded(exit_code, [&] { return run_command(*run_args); }); });
 
@@ -563,7 +603,10 @@ void add_study_commands(CLI::App& cli, int& exit_code) {
   explain->add_option("STUDY", run_args->study, "study file")->required();
   explain->add_option("--db", run_args->db,
                       "result database (default: results/<study name>.sqlite)");
-  explain->add_option("--limit", run_args->limit, "points to explain (default 5)");
+  explain->add_option("--limit", run_args->limit, "points to explain (default 5)")
+      ->check(no_minus_sign());
+  explain->add_option("--ref-root", run_args->ref_root, kRefRootHelp);
+  explain->add_option("--max-points", run_args->max_points, kMaxPointsHelp)->check(no_minus_sign());
   explain->callback(
       [&exit_code, run_args] { guarded(exit_code, [&] { return explain_command(*run_args); }); });
 }

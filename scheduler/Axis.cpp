@@ -62,6 +62,9 @@ Axis Axis::from_json(const nlohmann::json& entry, const std::string& pointer) {
   };
   const double start = get_number("start");
   const double stop = get_number("stop");
+  if (!std::isfinite(stop - start)) {
+    fail(rp, "start and stop must be finite with a finite difference (values would overflow)");
+  }
   const bool has_num = range->contains("num");
   const bool has_step = range->contains("step");
   if (has_num == has_step) fail(rp, "exactly one of \"num\" and \"step\"");

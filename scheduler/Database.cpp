@@ -33,11 +33,15 @@ Database::Database(const std::string& path, Mode mode, int busy_timeout_ms)
       // Keys are SHA-256 texts, so index inserts land on random pages: a cache large enough
       // for the hot index pages keeps a batch from spilling to the WAL mid-transaction.
       exec("PRAGMA cache_size=-65536");
-      // Checkpoint when the WAL reaches 64 MiB, whatever the page size.
+      // Checkpoint when the WAL reaches 4 MiB, whatever the page size, and cut the file back
+      // to 8 MiB after each checkpoint: at 64 MiB and never truncated the WAL reached 24 times
+      // the data (67 MB for 2.75 MB of results; every small batch rewrites its index pages).
+      // A batch bigger than that still goes in whole; the file shrinks at the next checkpoint.
       Statement page = prepare("PRAGMA page_size");
       page.step();
       exec("PRAGMA wal_autocheckpoint=" +
-           std::to_string((std::int64_t{64} << 20) / page.column_int(0)));
+           std::to_string((std::int64_t{4} << 20) / page.column_int(0)));
+      exec("PRAGMA journal_size_limit=" + std::to_string(std::int64_t{8} << 20));
     }
   } catch (...) {
     sqlite3_close(db_);

@@ -64,15 +64,16 @@ QueryResult run_read_only_query(Database& db, const std::string& sql) {
     const std::string message = sqlite3_errmsg(h);
     sqlite3_finalize(first);
     throw std::runtime_error(message == "not authorized"
-                                 ? "not allowed: query runs only statements that read (SELECT, "
-                                   "WITH, a few read-only PRAGMAs)"
+                                 ? "not allowed: query is readonly (it runs SELECT, WITH and a "
+                                   "few read-only PRAGMAs, nothing that writes or attaches)"
                                  : message);
   }
   if (first == nullptr) throw std::runtime_error("no SQL statement given");
   const bool read_only = sqlite3_stmt_readonly(first) != 0;
   const std::size_t first_length = static_cast<std::size_t>(tail - sql.c_str());
   sqlite3_finalize(first);
-  if (!read_only) throw std::runtime_error("not allowed: the statement would write");
+  if (!read_only)
+    throw std::runtime_error("not allowed: query is readonly and the statement would write");
   // Anything after the first statement must be blanks or comments (which prepare to nothing).
   sqlite3_stmt* second = nullptr;
   const int rc = sqlite3_prepare_v2(h, tail, -1, &second, nullptr);

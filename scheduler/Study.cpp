@@ -30,6 +30,51 @@ const std::set<std::string>& reserved_columns() {
   return kReserved;
 }
 
+/// Whether `path` is `root` or below it (both absolute and canonical).
+bool inside(const std::filesystem::path& path, const std::filesystem::path& root) {
+  auto p = path.begin();
+  for (auto r = root.begin(); r != root.end(); ++r, ++p) {
+    if (r->empty()) continue;  // a trailing separator
+    if (p == path.end() || *p != *r) return false;
+  }
+  return true;
+}
+
+/// The file a base "$ref" names, confined: relative, inside `root` once symlinks are resolved,
+/// a regular file (no device, FIFO or directory) of at most Study::kMaxRefBytes.
+std::filesystem::path confined_ref(const std::string& ref, const std::filesystem::path& dir,
+                                   const std::string& ref_root) {
+  namespace fs = std::filesystem;
+  const std::string at = "/base/$ref";
+  if (ref.empty()) fail(at, "an empty path");
+  if (ref.find('\0') != std::string::npos) fail(at, "the path contains a NUL character");
+  if (fs::path(ref).is_absolute()) {
+    fail(at, "\"" + ref + "\" is an absolute path; give a path relative to the study file");
+  }
+  std::error_code ec;
+  const fs::path root =
+      fs::weakly_canonical(ref_root.empty() ? fs::current_path() : fs::path(ref_root), ec);
+  if (ec) fail(at, "the reference root \"" + ref_root + "\" cannot be resolved: " + ec.message());
+  const fs::path base_dir = dir.empty() ? fs::current_path() : fs::absolute(dir, ec);
+  if (ec) fail(at, "cannot resolve the study's folder: " + ec.message());
+  const fs::path target = fs::weakly_canonical(base_dir / ref, ec);
+  if (ec) fail(at, "cannot read \"" + ref + "\": " + ec.message());
+  if (!inside(target, root)) {
+    fail(at, "\"" + ref + "\" leads to " + target.string() + ", outside the reference root " +
+                 root.string() + " (the working directory unless --ref-root says otherwise)");
+  }
+  const fs::file_status st = fs::status(target, ec);
+  if (ec || !fs::exists(st)) fail(at, "cannot read \"" + ref + "\": no such file");
+  if (!fs::is_regular_file(st)) {
+    fail(at, "\"" + ref + "\" is not a regular file (a directory, device or FIFO)");
+  }
+  const std::uintmax_t size = fs::file_size(target, ec);
+  if (ec || size > Study::kMaxRefBytes) {
+    fail(at, "\"" + ref + "\" is larger than " + std::to_string(Study::kMaxRefBytes) + " bytes");
+  }
+  return target;
+}
+
 nlohmann::json read_json_file(const std::filesystem::path& path, const std::string& pointer) {
   std::ifstream in(path);
   if (!in) fail(pointer, "cannot read \"" + path.string() + "\"");
@@ -42,6 +87,53 @@ nlohmann::json read_json_file(const std::filesystem::path& path, const std::stri
   }
 }
 
+/// Why setting `path` in `doc` would grow an array by more than one element ("" if it would
+/// not): an index past the end of an existing array, or a number token below a member that
+/// does not exist (nlohmann would create an array of index + 1 nulls: 99,999,999 took 3.9 GB).
+/// "-" (append) is allowed.
+std::string unsettable_index(const nlohmann::json& doc, const nlohmann::json::json_pointer& path) {
+  const nlohmann::json* node = &doc;
+  std::string prefix;
+  const std::string text = path.to_string();
+  std::size_t start = 1;
+  while (start <= text.size() && !text.empty()) {
+    const std::size_t end = std::min(text.find('/', start), text.size());
+    const std::string raw = text.substr(start, end - start);
+    std::string token;
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      if (raw[i] == '~' && i + 1 < raw.size()) {
+        token += raw[++i] == '0' ? '~' : '/';
+      } else {
+        token += raw[i];
+      }
+    }
+    const bool digits =
+        !token.empty() && token.find_first_not_of("0123456789") == std::string::npos;
+    if (node != nullptr && node->is_array()) {
+      if (token != "-") {
+        if (!digits) return "";  // nlohmann reports the bad token itself
+        if (token.size() > 9 || std::stoull(token) >= node->size()) {
+          return "index " + token + " is past the end of " + (prefix.empty() ? "/" : prefix) +
+                 " (" + std::to_string(node->size()) + " elements; use \"-\" to append)";
+        }
+      }
+      node = token == "-" ? nullptr : &(*node)[std::stoull(token)];
+    } else if (node != nullptr && node->is_object() && node->contains(token)) {
+      node = &(*node)[token];
+    } else {
+      if (node != nullptr && !node->is_object() && !node->is_null()) return "";  // type error
+      node = nullptr;  // from here on the path is created
+      if (digits) {
+        return "index " + token + " below " + (prefix.empty() ? "/" : prefix) +
+               ", which does not exist, would create an array of " + token + " nulls";
+      }
+    }
+    prefix += "/" + raw;
+    start = end + 1;
+  }
+  return "";
+}
+
 bool json_equal(const nlohmann::json& a, const nlohmann::json& b) {
   if (a.is_number() && b.is_number()) return canonical_json(a) == canonical_json(b);
   if (a.type() != b.type() && !(a.is_number() && b.is_number())) return false;
@@ -50,15 +142,16 @@ bool json_equal(const nlohmann::json& a, const nlohmann::json& b) {
 
 }  // namespace
 
-Study Study::load(const std::string& path) {
+Study Study::load(const std::string& path, const std::string& ref_root) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot read the study file");
   std::stringstream text;
   text << in.rdbuf();
-  return from_json(parse_json_input(text.str(), path), path);
+  return from_json(parse_json_input(text.str(), path), path, ref_root);
 }
 
-Study Study::from_json(const nlohmann::json& document, const std::string& study_path) {
+Study Study::from_json(const nlohmann::json& document, const std::string& study_path,
+                       const std::string& ref_root) {
   validate_study_schema(document);
   Study s;
   s.name_ = document.at("name").get<std::string>();
@@ -72,7 +165,13 @@ Study Study::from_json(const nlohmann::json& document, const std::string& study_
                                           ? std::filesystem::path(".")
                                           : std::filesystem::path(study_path).parent_path();
     const std::string ref_text = ref->get<std::string>();
-    nlohmann::json loaded = read_json_file(dir / ref_text, "/base/$ref");
+    std::filesystem::path file;
+    try {
+      file = confined_ref(ref_text, dir, ref_root);
+    } catch (const std::filesystem::filesystem_error& e) {
+      fail("/base/$ref", std::string("cannot resolve the reference: ") + e.what());
+    }
+    nlohmann::json loaded = read_json_file(file, "/base/$ref");
     if (!loaded.is_object()) fail("/base/$ref", "\"" + ref_text + "\" must hold a JSON object");
     nlohmann::json patch = base;
     patch.erase("$ref");
@@ -250,13 +349,17 @@ Study Study::from_json(const nlohmann::json& document, const std::string& study_
   if (s.product_size_ > 0) {
     nlohmann::json probe = s.base_;
     for (std::size_t a = 0; a < s.axes_.size(); ++a) {
+      const std::string at =
+          a == 0 && document.contains("analyses")
+              ? "/analyses"
+              : "/axes/" + std::to_string(a - (document.contains("analyses") ? 1 : 0)) + "/path";
+      if (const std::string why = unsettable_index(probe, s.pointers_[a]); !why.empty()) {
+        fail(at, "cannot set " + s.axes_[a].path + " in the base job: " + why);
+      }
       try {
         probe[s.pointers_[a]] = s.axes_[a].values.front();
       } catch (const nlohmann::json::exception& e) {
-        fail(a == 0 && document.contains("analyses")
-                 ? "/analyses"
-                 : "/axes/" + std::to_string(a - (document.contains("analyses") ? 1 : 0)) + "/path",
-             "cannot set " + s.axes_[a].path + " in the base job (" + e.what() + ")");
+        fail(at, "cannot set " + s.axes_[a].path + " in the base job (" + e.what() + ")");
       }
     }
   }

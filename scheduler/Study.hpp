@@ -33,11 +33,18 @@ class Study {
   /// Reads, validates (schema + semantics) and resolves a study file. Throws
   /// std::runtime_error "<json pointer>: <message>" (prefixed with the file name for I/O and
   /// parse errors).
-  static Study load(const std::string& path);
+  /// `ref_root` confines the base's "$ref" (see from_json).
+  static Study load(const std::string& path, const std::string& ref_root = "");
 
   /// Same from a parsed document; `study_path` is the file it came from (its directory
   /// resolves "$ref"s; may be "" for inline bases).
-  static Study from_json(const nlohmann::json& document, const std::string& study_path);
+  /// A "$ref" must be a relative path that, symlinks resolved, stays inside `ref_root` (the
+  /// working directory when ""), and name a regular file of at most kMaxRefBytes.
+  static Study from_json(const nlohmann::json& document, const std::string& study_path,
+                         const std::string& ref_root = "");
+
+  /// Largest file a base "$ref" may name, bytes.
+  static constexpr std::uintmax_t kMaxRefBytes = std::uintmax_t{16} << 20;
 
   const std::string& name() const { return name_; }
   const std::string& description() const { return description_; }

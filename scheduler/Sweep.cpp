@@ -148,6 +148,17 @@ nlohmann::json Sweep::engine_info(const JobKind& kind) const {
 SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
   SweepPlan plan;
   plan.product_size = study.product_size();
+  if (options_.max_points > 0 && plan.product_size > options_.max_points) {
+    std::string sizes;
+    for (const Axis& a : study.axes())
+      sizes += (sizes.empty() ? "" : " x ") + std::to_string(a.size());
+    throw std::runtime_error("/axes: the study has " + std::to_string(plan.product_size) +
+                             " points (axis sizes " + sizes +
+                             ", zipped axes count once), more "
+                             "than the limit of " +
+                             std::to_string(options_.max_points) +
+                             " (--max-points); planning keeps about 120 bytes per point");
+  }
   const int workers =
       static_cast<int>(std::min<std::uint64_t>(static_cast<std::uint64_t>(threads().first),
                                                (plan.product_size + kPlanChunk - 1) / kPlanChunk));

@@ -28,6 +28,9 @@ struct SweepOptions {
   bool dry_run = false;       ///< plan only, write nothing
   double timeout_s = 0;       ///< per-job limit, judged when the job returns; 0 = none
   int retries = 0;            ///< extra attempts after a job THREW (not after "failed")
+  /// Largest product a plan expands (points before excludes; about 120 bytes of memory each
+  /// while planning). Bigger studies are invalid input (--max-points). 0 = no limit.
+  std::uint64_t max_points = 10'000'000;
   ProgressMode progress = ProgressMode::automatic;
   std::ostream* progress_out = nullptr;  ///< where progress goes (nullptr: std::cerr)
   bool progress_is_terminal = false;     ///< for ProgressMode::automatic

@@ -3,6 +3,7 @@
 /// (issue 9): each test reproduces one defect of the probe.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -207,6 +208,158 @@ TEST(HardenCli, ForeignDatabaseIsRefusedAndLeftUnchanged) {
   const auto j = w.run({"run", w.path("s.json"), "--db", junk});
   EXPECT_EQ(j.code, 2);
   EXPECT_EQ(Child::slurp(junk), "this is not a database, but my notes");
+}
+
+}  // namespace
+}  // namespace rotorsweep::study_test
+
+namespace rotorsweep::study_test {
+namespace {
+
+std::string ref_study(const std::string& ref) {
+  return nlohmann::json{{"schema", "rotorsweep.study/1"},
+                        {"name", "ref"},
+                        {"base", {{"$ref", ref}}},
+                        {"axes", nlohmann::json::array()}}
+      .dump();
+}
+
+// Defect 5: absolute paths, `..` out of the root, symlinks out of it, devices (/dev/zero until
+// memory ran out), FIFOs (a hang) and NUL-truncated names were followed and copied into the
+// store. Each is refused at /base/$ref; nothing is written.
+TEST(HardenCli, BaseRefIsConfinedToTheRootAndToRegularFiles) {
+  Workdir w;
+  w.write("job.json", R"({"schema":"rotorsweep.testjob/1"})");
+  std::filesystem::create_directories(w.path("studies/figures"));
+  std::filesystem::create_symlink("/etc/passwd", w.path("passwd_link.json"));
+  ASSERT_EQ(::mkfifo(w.path("fifo.json").c_str(), 0600), 0);
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"/etc/passwd", "absolute path"},
+      {"../../../../../../../etc/passwd", "outside the reference root"},
+      {"passwd_link.json", "outside the reference root"},
+      {"fifo.json", "not a regular file"},
+      {std::string("job.json\0.x", 10), "NUL character"},
+      {"missing.json", "cannot read"},
+  };
+  const std::string dev_zero_rel = "../../../../../../../../../dev/zero";
+  for (const auto& [ref, why] : refused) {
+    const std::string study = w.write("s.json", ref_study(ref));
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"validate", study},
+                                                 {"run", study, "--db", w.path("r.sqlite")}}) {
+      const auto r = w.run(args);
+      EXPECT_EQ(r.code, 2) << args[0] << " " << ref;
+      EXPECT_TRUE(contains(r.err, "/base/$ref: ")) << r.err;
+      EXPECT_TRUE(contains(r.err, why)) << ref << ": " << r.err;
+    }
+  }
+  // A device under an explicit root is still not a regular file.
+  const auto dev =
+      w.run({"validate", w.write("d.json", ref_study(dev_zero_rel)), "--ref-root", "/"});
+  EXPECT_EQ(dev.code, 2);
+  EXPECT_TRUE(contains(dev.err, "not a regular file")) << dev.err;
+  EXPECT_FALSE(std::filesystem::exists(w.path("r.sqlite")));
+  // Inside the root: a study in studies/figures may use ../../job.json (the root is the working
+  // directory, not the study's folder).
+  const std::string nested = w.write("studies/figures/f.json", ref_study("../../job.json"));
+  EXPECT_EQ(w.run({"validate", nested}).code, 0);
+  // Another root must be given explicitly: from the figures folder, ../../job.json leaves it.
+  const auto narrow = w.run({"validate", nested, "--ref-root", w.path("studies")});
+  EXPECT_EQ(narrow.code, 2);
+  EXPECT_TRUE(contains(narrow.err, "outside the reference root")) << narrow.err;
+}
+
+// Defect 11: --timeout nan and explain --limit -1 were accepted.
+TEST(HardenCli, NonFiniteTimeoutAndNegativeLimitAreUsageErrors) {
+  Workdir w;
+  const std::string study = w.write("s.json", sleep_study("u", 1, 0));
+  for (const char* bad : {"nan", "inf", "-1"}) {
+    const auto r = w.run({"run", study, "--db", w.path("u.sqlite"), "--timeout", bad});
+    EXPECT_EQ(r.code, 2) << bad;
+    EXPECT_TRUE(contains(r.err, "--timeout")) << r.err;
+  }
+  const auto e = w.run({"explain", study, "--limit", "-1"});
+  EXPECT_EQ(e.code, 2);
+  EXPECT_TRUE(contains(e.err, "--limit")) << e.err;
+  EXPECT_FALSE(std::filesystem::exists(w.path("u.sqlite")));
+}
+
+}  // namespace
+}  // namespace rotorsweep::study_test
+
+namespace rotorsweep::study_test {
+namespace {
+
+// Defect 6: an axis path with array index 99,999,999 allocated 3.9 GB (999,999,999 died in
+// bad_alloc); a 10^9-point product was planned in memory (about 120 GB projected).
+TEST(HardenCli, ArrayIndexPastTheEndAndHugeProductsAreRefusedBeforePlanning) {
+  Workdir w;
+  for (const char* path : {"/list/99999999", "/missing/999999999"}) {
+    const auto r = w.run(
+        {"validate",
+         w.write("i.json",
+                 nlohmann::json{{"schema", "rotorsweep.study/1"},
+                                {"name", "idx"},
+                                {"base", {{"schema", "rotorsweep.testjob/1"}, {"list", {1, 2}}}},
+                                {"axes", {{{"path", path}, {"values", {1}}}}}}
+                     .dump())});
+    EXPECT_EQ(r.code, 2) << path;
+    EXPECT_TRUE(contains(r.err, "/axes/0/path: ")) << r.err;
+    EXPECT_TRUE(contains(r.err, "index")) << r.err;
+  }
+  // Appending with "-" and an index inside the array stay valid.
+  for (const char* path : {"/list/-", "/list/1"}) {
+    const auto r = w.run(
+        {"validate",
+         w.write("a.json",
+                 nlohmann::json{{"schema", "rotorsweep.study/1"},
+                                {"name", "idx"},
+                                {"base", {{"schema", "rotorsweep.testjob/1"}, {"list", {1, 2}}}},
+                                {"axes", {{{"path", path}, {"values", {1}}}}}}
+                     .dump())});
+    EXPECT_EQ(r.code, 0) << path << r.err;
+  }
+  const std::string huge = w.write("h.json", R"({"schema":"rotorsweep.study/1","name":"huge",
+      "base":{"schema":"rotorsweep.testjob/1"},
+      "axes":[{"path":"/a","range":{"start":0,"stop":1,"num":1000}},
+              {"path":"/b","range":{"start":0,"stop":1,"num":1000}},
+              {"path":"/x","range":{"start":0,"stop":1,"num":1000}}]})");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"validate", huge}, {"run", huge, "--db", w.path("h.sqlite")}}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = w.run(args);
+    EXPECT_EQ(r.code, 2) << args[0];
+    EXPECT_TRUE(contains(r.err, "/axes: the study has 1000000000 points")) << r.err;
+    EXPECT_TRUE(contains(r.err, "--max-points")) << r.err;
+    EXPECT_LT(seconds_since(t0), 5.0);  // refused before anything is expanded
+  }
+  EXPECT_FALSE(std::filesystem::exists(w.path("h.sqlite")));
+}
+
+}  // namespace
+}  // namespace rotorsweep::study_test
+
+namespace rotorsweep::study_test {
+namespace {
+
+// Defect 9: the WAL reached 24 times the data (67 MB for 2.75 MB of results): small batches
+// rewrite their index pages and the WAL was checkpointed only at 64 MiB, never truncated.
+TEST(HardenCli, WalStaysWithinASmallMultipleOfABatch) {
+  Workdir w;
+  const std::string db = w.path("wal.sqlite");
+  auto child = w.start({"run", w.write("s.json", sleep_study("wal", 3000, 0)), "--db", db, "-j",
+                        "2", "--progress", "none"});
+  std::uintmax_t largest = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (int poll = 1; std::chrono::steady_clock::now() < deadline; ++poll) {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(db + "-wal", ec);
+    if (!ec) largest = std::max(largest, size);
+    // A reader now and then only (a reader holds back the checkpoint while it reads).
+    if (poll % 100 == 0 && scalar(db, "SELECT count(*) FROM jobs") == "3000") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  EXPECT_EQ(child->wait(), 0);
+  EXPECT_LT(largest, std::uintmax_t{16} << 20) << "largest WAL " << largest << " bytes";
 }
 
 }  // namespace

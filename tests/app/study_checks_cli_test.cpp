@@ -19,15 +19,11 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-std::string example(const std::string& name) {
-  return std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/" + name;
-}
-
 /// Hover flap damping (cheap engine jobs): apparent mass off/on, damping and response.
-std::string engine_study(const std::string& name, const std::string& outputs) {
+std::string engine_study(const Workdir& w, const std::string& name, const std::string& outputs) {
   return R"({"schema":"rotorsweep.study/1","name":")" + name + R"(",
       "base":{"$ref":")" +
-         example("hover_flap_damping.job.json") +
+         w.example("hover_flap_damping.job.json") +
          R"(","numerics":{"output_points":4}},
       "analyses":["damping","response"],
       "axes":[{"path":"/aero/apparent_mass","values":[false,true]}],
@@ -45,7 +41,7 @@ TEST(StudyChecksCli, ValidateChecksEveryPointAndTheSelectors) {
       << bad_point.err;
   // An engine point whose job is invalid (lock_number must be positive).
   const auto bad_job = w.run({"validate", w.write("j.json", R"({"schema":"rotorsweep.study/1",
-      "name":"invj","base":{"$ref":")" + example("hover_flap_damping.job.json") +
+      "name":"invj","base":{"$ref":")" + w.example("hover_flap_damping.job.json") +
                                                                 R"("},
       "axes":[{"path":"/rotor/lock_number","values":[8,-1]}]})")});
   EXPECT_EQ(bad_job.code, 2);
@@ -53,7 +49,7 @@ TEST(StudyChecksCli, ValidateChecksEveryPointAndTheSelectors) {
   // A selector no result can match (a misspelt member) names the study's pointer.
   const auto bad_selector = w.run(
       {"validate",
-       w.write("s.json", engine_study("sel",
+       w.write("s.json", engine_study(w, "sel",
                                       R"([{"name":"ok","select":"/damping/modes/label=flap1/sigma"},
           {"name":"typo","select":"/damping/modes/label=flap1/sigmaa"}])"))});
   EXPECT_EQ(bad_selector.code, 2);
@@ -66,7 +62,7 @@ TEST(StudyChecksCli, ValidateChecksEveryPointAndTheSelectors) {
   const auto good = w.run(
       {"validate",
        w.write("g.json",
-               engine_study("good", R"({"flap_sigma":"/damping/modes/label=flap1/sigma"})"))});
+               engine_study(w, "good", R"({"flap_sigma":"/damping/modes/label=flap1/sigma"})"))});
   EXPECT_EQ(good.code, 0) << good.err;
   EXPECT_TRUE(contains(good.out, "4 points, 4 distinct jobs, every one a valid job")) << good.out;
 }
@@ -158,7 +154,7 @@ TEST(StudyChecksCli, StatusQueryExportAndSpecTakeTheStudyFileOrName) {
 TEST(StudyChecksCli, ExportCarriesUnitsDescriptionsBooleansArraysAndProvenance) {
   Workdir w;
   const std::string study = w.write(
-      "e.json", engine_study("exp",
+      "e.json", engine_study(w, "exp",
                              R"([{"name":"flap_sigma","select":"/damping/modes/label=flap1/sigma",
            "description":"Flap damping"},
           {"name":"tip_flap","select":"/response/tip/flap"},
@@ -207,8 +203,8 @@ TEST(StudyChecksCli, ExportCarriesUnitsDescriptionsBooleansArraysAndProvenance) 
 
 TEST(StudyChecksCli, JobResultCarriesTheKeyAStudyStoresItUnder) {
   Workdir w;
-  const std::string job = example("hover_flap_damping.job.json");
-  const auto r = w.run({"job", job});
+  const std::string job = w.example("hover_flap_damping.job.json");
+  const auto r = w.run({"job", w.path(job)});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string key = nlohmann::json::parse(r.out).at("spec_key");
   EXPECT_EQ(key.size(), 64u);
@@ -227,7 +223,7 @@ TEST(StudyChecksCli, LabelNotesAndThreadsStayOutOfTheKey) {
   const std::string db = w.path("l.sqlite");
   const auto r = w.run({"run",
                         w.write("l.json", R"({"schema":"rotorsweep.study/1","name":"lab",
-      "base":{"$ref":")" + example("hover_flap_damping.job.json") +
+      "base":{"$ref":")" + w.example("hover_flap_damping.job.json") +
                                               R"("},
       "axes":[{"path":"/label","values":["a","b"]},{"path":"/notes","values":["x","y"]},
               {"path":"/numerics/threads","values":[0,2]}]})"),
@@ -240,7 +236,7 @@ TEST(StudyChecksCli, LabelNotesAndThreadsStayOutOfTheKey) {
   EXPECT_FALSE(spec.at("numerics").contains("threads"));
   // They are still checked like any field.
   const auto bad = w.run({"validate", w.write("b.json", R"({"schema":"rotorsweep.study/1",
-      "name":"labbad","base":{"$ref":")" + example("hover_flap_damping.job.json") +
+      "name":"labbad","base":{"$ref":")" + w.example("hover_flap_damping.job.json") +
                                                             R"("},
       "axes":[{"path":"/label","values":["a",5]}]})")});
   EXPECT_EQ(bad.code, 2);

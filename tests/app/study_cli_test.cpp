@@ -172,9 +172,7 @@ TEST(StudyCli, StockSqliteClientSeesSelfExplanatoryTables) {
 
 TEST(StudyCli, OneAndTwoWorkersStoreIdenticalPhysicsWithTheEngine) {
   Workdir w;
-  const std::string base =
-      std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/soft_inplane_mu03.job.json";
-  ASSERT_TRUE(std::filesystem::exists(base)) << "the example job is part of the repository";
+  const std::string base = w.example("soft_inplane_mu03.job.json");  // fails if it is missing
   const std::string study = w.write("d.json", R"({"schema":"rotorsweep.study/1","name":"det",
       "base":{"$ref":")" + base + R"("},
       "axes":[{"path":"/condition/advance_ratio","values":[0.1,0.35]},
@@ -195,9 +193,7 @@ TEST(StudyCli, OneAndTwoWorkersStoreIdenticalPhysicsWithTheEngine) {
 
 TEST(StudyCli, EnginePhysicsFailureIsStoredAndTheRestCompletes) {
   Workdir w;
-  const std::string base =
-      std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/soft_inplane_mu03.job.json";
-  ASSERT_TRUE(std::filesystem::exists(base)) << "the example job is part of the repository";
+  const std::string base = w.example("soft_inplane_mu03.job.json");  // fails if it is missing
   // CT = 0.045 (CT/sigma 0.64) is far past stall for this rotor: the trim cannot converge.
   const std::string study = w.write("f.json", R"({"schema":"rotorsweep.study/1","name":"engfail",
       "base":{"$ref":")" + base + R"("},

@@ -111,6 +111,15 @@ class Workdir {
     return path(name);
   }
 
+  /// Copies the repository's example job `name` (studies/examples) into the directory and
+  /// returns its name, for a study's base "$ref" (references stay inside the working
+  /// directory, the default root).
+  std::string example(const std::string& name) const {
+    std::filesystem::copy_file(std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/" + name,
+                               dir_ / name, std::filesystem::copy_options::overwrite_existing);
+    return name;
+  }
+
   /// Starts `rotorsweep args...` with the directory as working directory.
   std::unique_ptr<Child> start(const std::vector<std::string>& args) {
     std::vector<std::string> full{ROTORSWEEP_EXE};

@@ -23,9 +23,14 @@ json study(const char* axes_and_more) {
   return doc;
 }
 
-std::string error_of(const json& doc, const std::string& path = "") {
+std::string error_of(const json& doc, const std::string& path = "",
+                     const std::string& ref_root = "") {
   try {
-    validate_study_json(doc, path);
+    if (ref_root.empty()) {
+      validate_study_json(doc, path);
+    } else {
+      (void)Study::from_json(doc, path, ref_root);
+    }
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -136,13 +141,14 @@ TEST(StudyExpansion, BaseByRefRelativeToTheStudyFile) {
       << R"({"schema":"test/1","x":5,"keep":{"a":1,"b":2}})";
   const json doc = json::parse(R"({"schema":"rotorsweep.study/1","name":"r",
       "base":{"$ref":"rotors/base.json","keep":{"b":3}},"axes":[{"path":"/x","values":[1]}]})");
-  const Study s = Study::from_json(doc, (dir / "study.json").string());
+  const Study s = Study::from_json(doc, (dir / "study.json").string(), dir.string());
   EXPECT_EQ(s.base()["keep"], json::parse(R"({"a":1,"b":3})"));  // merge patch over the file
   EXPECT_EQ(s.definition()["base_ref"], "rotors/base.json");
   EXPECT_EQ(s.definition()["base"]["x"], 5);
   const json missing = json::parse(R"({"schema":"rotorsweep.study/1","name":"r",
       "base":{"$ref":"nope.json"},"axes":[]})");
-  EXPECT_NE(error_of(missing, (dir / "study.json").string()).find("/base/$ref: cannot read"),
+  EXPECT_NE(error_of(missing, (dir / "study.json").string(), dir.string())
+                .find("/base/$ref: cannot read"),
             std::string::npos);
   std::filesystem::remove_all(dir);
 }
