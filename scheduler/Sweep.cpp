@@ -16,6 +16,7 @@
 #include "scheduler/CanonicalJson.hpp"
 #include "scheduler/CostEta.hpp"
 #include "scheduler/Interrupt.hpp"
+#include "scheduler/JobExecution.hpp"
 #include "scheduler/JobKey.hpp"
 #include "scheduler/SchemaPath.hpp"
 #include "scheduler/Sha256.hpp"
@@ -33,50 +34,6 @@ struct PlanInterrupted {};
 
 std::string point_prefix(const Study& study, std::uint64_t index) {
   return "point " + std::to_string(index) + " (" + study.describe(index) + ")";
-}
-
-/// What one call of the kind's run() gave.
-struct Outcome {
-  std::string status;
-  std::string error;
-  nlohmann::json result;
-  bool threw = false;
-};
-
-Outcome run_once(const JobKind& kind, const nlohmann::json& spec, int omp_threads) {
-  Outcome out;
-  try {
-    out.result = kind.run(spec, omp_threads);
-  } catch (const std::exception& e) {
-    out.threw = true;
-    out.status = "failed";
-    out.error = e.what();
-  } catch (...) {
-    out.threw = true;
-    out.status = "failed";
-    out.error = "unknown exception";
-  }
-  if (out.threw) {
-    out.result = {{"schema", "rotorsweep.result/1"}, {"status", "failed"}, {"error", out.error}};
-    return out;
-  }
-  if (!out.result.is_object()) {
-    out.status = "failed";
-    out.error = "the job returned no JSON object";
-    out.result = {{"schema", "rotorsweep.result/1"}, {"status", "failed"}, {"error", out.error}};
-    return out;
-  }
-  const std::string status = out.result.value("status", std::string("ok"));
-  if (status == "ok") {
-    out.status = "ok";
-  } else {
-    out.status = "failed";
-    const auto error = out.result.find("error");
-    out.error = error != out.result.end() && error->is_string()
-                    ? error->get<std::string>()
-                    : "the job reported status \"" + status + "\"";
-  }
-  return out;
 }
 
 /// Every output selector must be able to match a result of every kind met that has a result
@@ -220,6 +177,7 @@ SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
   std::unordered_map<std::string, std::size_t> first_point;
   std::vector<std::size_t> distinct;
   for (std::size_t p = 0; p < plan.points.size(); ++p) {
+    if (options_.job_filter && !options_.job_filter(plan.points[p].key)) continue;
     if (first_point.emplace(plan.points[p].key, p).second) distinct.push_back(p);
   }
   plan.distinct_jobs = distinct.size();
@@ -340,68 +298,20 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path,
   std::condition_variable changed;
   std::vector<JobFailure> failures;
 
+  ExecutionSettings settings;
+  settings.run_id = report.run_id;
+  settings.host = host;
+  settings.workers = report.workers;
+  settings.omp_threads = report.omp_threads;
+  settings.retries = options_.retries;
+  settings.timeout_s = options_.timeout_s;
   const auto execute = [&](const PointKey& point) {
-    JobRecord record;
-    record.key = point.key;
-    record.run_id = report.run_id;
-    record.host = host;
-    record.workers = report.workers;
-    record.omp_threads = report.omp_threads;
+    if (options_.executor) return options_.executor(point, report.run_id);
     const nlohmann::json spec = study.spec(point.index);
     const JobKind& kind = kinds_.for_spec(spec);
-    record.kind = kind.name;
-    record.model_version = kind.model_version;
-    record.engine = facts.at(kind.name);
-    const nlohmann::json normalized = kind.normalize(spec);
-    record.spec = canonical_json(normalized);
-    // One pass over the spec gives both hashes: sha256(spec) and sha256(spec "\n" model).
-    Sha256 hasher;
-    hasher.update(record.spec);
-    Sha256 spec_only = hasher;
-    record.spec_hash = Sha256::to_hex(spec_only.finish());
-    hasher.update("\n");
-    hasher.update(kind.model_version);
-    const std::string key_now = Sha256::to_hex(hasher.finish());
-    if (const auto a = normalized.find("analysis"); a != normalized.end() && a->is_string()) {
-      record.analysis = a->get<std::string>();
-    }
-    Outcome outcome;
-    for (int attempt = 0; attempt <= std::max(0, options_.retries); ++attempt) {
-      record.attempts = attempt + 1;
-      const auto wall0 = std::chrono::steady_clock::now();
-      const double cpu0 = thread_cpu_seconds();
-      record.started_at = now_iso8601_utc();
-      outcome = run_once(kind, normalized, report.omp_threads);
-      record.ended_at = now_iso8601_utc();
-      record.cpu_s = thread_cpu_seconds() - cpu0;
-      record.wall_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      if (!outcome.threw || interrupt_requested()) break;  // only exceptions are retried
-    }
-    if (key_now != point.key) {
-      outcome.status = "failed";
-      outcome.error = "normalize() is not deterministic: the key changed between plan and run";
-    }
-    if (options_.timeout_s > 0 && record.wall_s > options_.timeout_s && outcome.status == "ok") {
-      outcome.status = "timeout";
-      outcome.error = "timeout: the job ran " + std::to_string(record.wall_s) + " s, limit " +
-                      std::to_string(options_.timeout_s) + " s";
-    }
-    // Timing is provenance: keep it out of the physics JSON.
-    if (auto summary = outcome.result.find("summary");
-        summary != outcome.result.end() && summary->is_object()) {
-      record.solver_summary = summary->dump();
-      if (auto wall = summary->find("wall_s"); wall != summary->end()) {
-        if (wall->is_number()) record.solver_wall_s = wall->get<double>();
-        summary->erase(wall);
-      }
-    }
-    // The job key travels with the result (the kind cannot know it: the scheduler makes it).
-    outcome.result["spec_key"] = point.key;
-    record.status = outcome.status;
-    record.error = outcome.error;
-    record.result = outcome.result.dump();
-    return record;
+    ExecutionSettings job_settings = settings;
+    job_settings.engine = facts.at(kind.name);
+    return execute_job(kind, spec, point.key, job_settings);
   };
 
   const auto worker = [&] {

@@ -19,6 +19,10 @@
 
 namespace rotorsweep::sched {
 
+/// Runs one planned job elsewhere (an MPI compute rank) and returns its finished record;
+/// called concurrently from the worker threads instead of running the job in-process.
+using JobExecutor = std::function<JobRecord(const PointKey& point, std::int64_t run_id)>;
+
 /// How to run a sweep.
 struct SweepOptions {
   int workers = 0;            ///< worker threads (-j); 0 = the available cores
@@ -34,6 +38,11 @@ struct SweepOptions {
   std::chrono::milliseconds plain_interval = std::chrono::seconds(10);
   std::string command_line;  ///< recorded in runs
   std::string user_tag;      ///< recorded in runs
+  /// Only jobs whose key it accepts are counted, looked up and run (a shard: Shard.hpp);
+  /// every point is still recorded with the study. Empty: every job.
+  std::function<bool(const std::string& key)> job_filter;
+  /// Runs the jobs instead of the local workers (MpiRunner.hpp); empty: run them here.
+  JobExecutor executor;
 };
 
 struct SweepPlan;
