@@ -16,6 +16,7 @@
 #include "scheduler/JobKey.hpp"
 #include "scheduler/OutputSelector.hpp"
 #include "scheduler/QueryResult.hpp"
+#include "scheduler/Shard.hpp"
 #include "scheduler/Store.hpp"
 #include "scheduler/StoreSchema.hpp"
 #include "scheduler/Study.hpp"
@@ -41,6 +42,7 @@ struct RunArgs {
   int retries = 0;
   std::string tag;
   std::size_t limit = 5;
+  std::string shard;  ///< --shard K/N ("" : every job)
 };
 
 /// Options of `status`, `query`, `export`, `spec`.
@@ -164,11 +166,21 @@ int run_command(const RunArgs& args) {
     std::cerr << "rotorsweep: " << e.what() << "\n";
     return 2;
   }
+  if (!args.shard.empty()) {
+    try {
+      const sched::Shard shard = sched::parse_shard(args.shard);
+      options.job_filter = [shard](const std::string& key) { return sched::in_shard(key, shard); };
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "rotorsweep: " << e.what() << "\n";
+      return 2;
+    }
+  }
   const sched::JobKindRegistry kinds = study_job_kinds();
   sched::Sweep sweep(kinds, options);
   sched::SweepReport report;
   const auto print_plan = [&](const sched::SweepPlan& plan) {
-    std::cout << plan_line(*study, plan) << "\n";
+    std::cout << plan_line(*study, plan)
+              << (args.shard.empty() ? "" : " (shard " + args.shard + ")") << "\n";
     print_study_changes(*study, plan, args.dry_run);
     std::cout.flush();
   };
@@ -508,6 +520,8 @@ void add_study_commands(CLI::App& cli, int& exit_code) {
   run->add_option("--retries", run_args->retries, "extra attempts for jobs that throw")
       ->check(CLI::Range(0, 100));
   run->add_option("--tag", run_args->tag, "a note stored with the run");
+  run->add_option("--shard", run_args->shard,
+                  "K/N: run only part K (0 to N-1) of N, chosen by job key (growth-stable)");
   run->callback(
       [&exit_code, run_args] { guarded(exit_code, [&] { return run_command(*run_args); }); });
 
