@@ -14,4 +14,7 @@ void add_job_commands(CLI::App& cli, int& exit_code);
 /// `run`, `status`, `query`, `export`, `explain`: studies and the store (app/StudyCommands.cpp).
 void add_study_commands(CLI::App& cli, int& exit_code);
 
+/// `merge`, `slurm`: stores of shards and cluster job arrays (app/DistributedCommands.cpp).
+void add_distributed_commands(CLI::App& cli, int& exit_code);
+
 }  // namespace rotorsweep::app

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   rotorsweep::app::add_job_commands(cli, exit_code);
   rotorsweep::app::add_study_commands(cli, exit_code);
+  rotorsweep::app::add_distributed_commands(cli, exit_code);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,7 @@
 /// Migrations, oldest first. Never edit a released step: append a new one.
 
 #include "scheduler/StoreSchema.hpp"
+#include "scheduler/StoreMergeSchema.hpp"
 
 #include <array>
 #include <stdexcept>
@@ -236,10 +237,11 @@ CREATE TABLE study_history (         -- earlier definitions of a study, oldest f
 CREATE INDEX study_history_by_study ON study_history(study_id, history_id);
 )sql";
 
-constexpr std::array<Migration, 3> kMigrations = {{
+constexpr std::array<Migration, 4> kMigrations = {{
     {1, "initial store: runs, studies, study_points, jobs, results, provenance", kVersion1},
     {2, "build facts once per build: builds, job_provenance, provenance as a view", kVersion2},
     {3, "study history: earlier definitions of a study with the paths that changed", kVersion3},
+    {4, "merges of other stores and the conflicting results they found", kStoreSchemaVersion4},
 }};
 
 int user_version(Database& db) {
