@@ -267,6 +267,21 @@ std::optional<Target> resolve_target(const StoreArgs& args, const std::string& n
   return t;
 }
 
+/// The stores merged into this one (`rotorsweep merge`), if any.
+void print_merges(sched::Store& store) {
+  if (sched::QueryResult::run(store.db(),
+                              "SELECT 1 FROM sqlite_master WHERE name = 'merges'")
+          .rows.empty()) {
+    return;
+  }
+  const sched::QueryResult merges = sched::QueryResult::run(store.db(), R"sql(
+SELECT source, max(merged_at) AS last_merged, sum(jobs_added) AS jobs_added,
+       sum(jobs_replaced) AS jobs_replaced, sum(conflicts) AS conflicts
+FROM merges GROUP BY source ORDER BY min(merge_id))sql");
+  if (merges.rows.empty()) return;
+  std::cout << "\nmerged stores (" << merges.rows.size() << "):\n" << merges.to_table();
+}
+
 int status_command(const StoreArgs& input) {
   const std::optional<Target> target = resolve_target(input, "");
   if (!target) return 2;
@@ -293,6 +308,7 @@ SELECT count(*) AS jobs, coalesce(sum(status = 'ok'), 0) AS ok,
        (SELECT count(*) FROM runs WHERE status = 'running') AS unfinished_runs
 FROM jobs)sql");
   std::cout << jobs.to_table();
+  print_merges(store);
   return 0;
 }
 

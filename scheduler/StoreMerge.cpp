@@ -103,7 +103,9 @@ void merge_builds(Database& db, MergeReport& report) {
 void merge_jobs(Database& db, MergeReport& report, std::int64_t merge_id, const std::string& now) {
   report.source_jobs = static_cast<std::uint64_t>(scalar_int(db, "SELECT count(*) FROM src.jobs"));
   const std::int64_t base = scalar_int(db, "SELECT max(job_id) FROM main.jobs");
-  // One row per source job: its id here (a new one for new keys, numbered after the last).
+  // One row per source job: its id here (a new one for new keys, numbered after the last in
+  // key order, so that the inserts below, in id order, fill the random job_key index in
+  // order: neighbouring keys land on the same pages).
   db.exec(
       "CREATE TEMP TABLE rs_pair(src_id INTEGER PRIMARY KEY, main_id INTEGER NOT NULL, "
       "fresh INTEGER NOT NULL, src_ok INTEGER NOT NULL, main_ok INTEGER NOT NULL)");
@@ -111,7 +113,7 @@ void merge_jobs(Database& db, MergeReport& report, std::int64_t merge_id, const 
       "INSERT INTO temp.rs_pair(src_id, main_id, fresh, src_ok, main_ok) SELECT s.job_id, "
       "COALESCE(m.job_id, " +
       std::to_string(base) +
-      " + row_number() OVER (PARTITION BY m.job_id IS NULL ORDER BY s.job_id)), m.job_id IS NULL, "
+      " + row_number() OVER (PARTITION BY m.job_id IS NULL ORDER BY s.job_key)), m.job_id IS NULL, "
       "s.status = 'ok', COALESCE(m.status = 'ok', 0) FROM src.jobs s LEFT JOIN main.jobs m ON "
       "m.job_key = s.job_key");
   report.jobs_added = changed_rows(
@@ -270,7 +272,10 @@ MergeReport merge_store(Store& main, const std::string& source) {
   }
   Database& db = main.db();
   drop_temporaries(db);
+  // The pairing tables live in memory (the default temp store is a file).
+  db.exec("PRAGMA temp_store = MEMORY");
   db.exec("ATTACH DATABASE " + sql_quote(source) + " AS src");
+  db.exec("PRAGMA src.cache_size = -65536");
   // A deferred transaction whose first statement writes `main`: the write lock of main is
   // taken (waiting up to the busy timeout) while the source is only read. BEGIN IMMEDIATE
   // would take the write lock of every attached database, so a shard still being written
