@@ -10,7 +10,10 @@ set(ROTORSWEEP_MODEL_VERSION "rs-model-3")
 option(ROTORSWEEP_TESTS "build the GoogleTest suites" ON)
 option(ROTORSWEEP_BENCH "build the Google Benchmark programs" ON)
 option(ROTORSWEEP_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(ROTORSWEEP_MPI "distributed backend over MPI (not yet implemented)" OFF)
+# The MPI backend (run --mpi) is on by default wherever an MPI library is found.
+find_package(MPI COMPONENTS CXX QUIET)
+option(ROTORSWEEP_MPI "distributed backend over MPI: mpirun -n P rotorsweep run STUDY --mpi"
+       ${MPI_CXX_FOUND})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

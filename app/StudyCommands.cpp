@@ -14,6 +14,7 @@
 #include "app/StudyJobKinds.hpp"
 #include "scheduler/Explain.hpp"
 #include "scheduler/JobKey.hpp"
+#include "scheduler/MpiRunner.hpp"
 #include "scheduler/OutputSelector.hpp"
 #include "scheduler/QueryResult.hpp"
 #include "scheduler/Shard.hpp"
@@ -43,6 +44,7 @@ struct RunArgs {
   std::string tag;
   std::size_t limit = 5;
   std::string shard;  ///< --shard K/N ("" : every job)
+  bool mpi = false;   ///< --mpi: rank 0 plans and writes, the other ranks compute
 };
 
 /// Options of `status`, `query`, `export`, `spec`.
@@ -184,8 +186,19 @@ int run_command(const RunArgs& args) {
     print_study_changes(*study, plan, args.dry_run);
     std::cout.flush();
   };
+  std::unique_ptr<sched::MpiRunner> mpi;
+  if (args.mpi) {
+    try {
+      mpi = std::make_unique<sched::MpiRunner>();
+    } catch (const std::exception& e) {
+      std::cerr << "rotorsweep: " << e.what() << "\n";
+      return 2;
+    }
+    if (mpi->rank() > 0) return mpi->serve(kinds, args.workers);  // a compute rank
+  }
   try {
-    report = sweep.run(*study, db, print_plan);
+    report = mpi && mpi->size() > 1 ? mpi->coordinate(kinds, options, *study, db, print_plan)
+                                    : sweep.run(*study, db, print_plan);
   } catch (const std::exception& e) {
     std::cerr << "rotorsweep: invalid input: " << e.what() << "\n";
     return 2;
@@ -536,6 +549,9 @@ void add_study_commands(CLI::App& cli, int& exit_code) {
   run->add_option("--retries", run_args->retries, "extra attempts for jobs that throw")
       ->check(CLI::Range(0, 100));
   run->add_option("--tag", run_args->tag, "a note stored with the run");
+  run->add_flag("--mpi", run_args->mpi,
+                "under mpirun: rank 0 plans, deals jobs out one at a time and writes the store; "
+                "the other ranks compute (-j: threads per compute rank)");
   run->add_option("--shard", run_args->shard,
                   "K/N: run only part K (0 to N-1) of N, chosen by job key (growth-stable)");
   run->callback(

@@ -1,6 +1,16 @@
 # Physics-agnostic: study expansion, keys, thread pool, SQLite store, provenance, progress.
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The MPI backend, or its stand-in that says the build has none.
+if(ROTORSWEEP_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  list(FILTER srcs EXCLUDE REGEX "MpiRunnerDisabled\\.cpp$")
+else()
+  list(FILTER srcs EXCLUDE REGEX "MpiRunner\\.cpp$")
+endif()
 add_library(rs_scheduler STATIC ${srcs})
+if(ROTORSWEEP_MPI)
+  target_link_libraries(rs_scheduler PRIVATE MPI::MPI_CXX)
+endif()
 get_filename_component(rs_root ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 target_include_directories(rs_scheduler PUBLIC ${rs_root} ${CMAKE_BINARY_DIR}/generated
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -16,6 +16,7 @@ PACKAGES=(
   gnuplot-nox
   clang-format
   ccache
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -1,0 +1,147 @@
+/// \file mpi_cli_test.cpp
+/// `mpirun -n 3 rotorsweep run STUDY --mpi` (1 writer rank, 2 compute ranks) against a local
+/// run: the same physics bytes for a real engine study (a consistency check between the two
+/// backends, not validation: physics is validated in tests/physics); jobs of mixed cost dealt
+/// out dynamically finish no later than the static split by key (`--shard`) would; SIGTERM to
+/// the ranks (what scancel sends) keeps the committed jobs, records the run interrupted with
+/// exit 130, and a re-run completes the rest.
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "scheduler/Shard.hpp"
+#include "study_subprocess.hpp"
+
+namespace rotorsweep::study_test {
+namespace {
+
+constexpr const char* kMpirun = "/usr/bin/mpirun";
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+/// Starts `mpirun -n ranks rotorsweep args...` in the working directory (as root in CI),
+/// through a shell that writes mpirun's pid (exec keeps it) to TAG.pid.
+std::unique_ptr<Child> start_mpi(Workdir& w, int ranks, const std::vector<std::string>& args,
+                                 const std::string& tag) {
+  std::string command = "echo $$ > " + tag + ".pid; exec " + std::string(kMpirun) +
+                        " --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) + " " +
+                        ROTORSWEEP_EXE;
+  for (const std::string& a : args) command += " '" + a + "'";
+  return std::make_unique<Child>(std::vector<std::string>{"/bin/sh", "-c", command},
+                                 w.path(tag + ".out"), w.path(tag + ".err"), w.path(""));
+}
+
+/// Skips where the binary was built without MPI; fails where MPI is built but mpirun missing.
+void require_mpi(Workdir& w) {
+  const auto probe = w.run({"run", w.write("p.json", sleep_study("probe", 1, 0)), "--mpi", "--db",
+                            w.path("probe.sqlite"), "--progress", "none"});
+  if (contains(probe.err, "built without MPI")) GTEST_SKIP() << probe.err;
+  ASSERT_EQ(probe.code, 0) << "one rank runs locally: " << probe.out << probe.err;
+  ASSERT_TRUE(std::filesystem::exists(kMpirun))
+      << "rotorsweep has the MPI backend but " << kMpirun
+      << " is missing: install openmpi-bin (scripts/install-deps.sh)";
+}
+
+std::string physics(const std::string& db) {
+  return scalar(db,
+                "SELECT group_concat(job_key || ' ' || status || ' ' || result, char(10)) FROM "
+                "(SELECT * FROM jobs JOIN results USING(job_key) ORDER BY job_key)");
+}
+
+TEST(MpiCli, ThreeRanksOnAnEngineStudyEqualTheLocalRun) {
+  Workdir w;
+  require_mpi(w);
+  if (::testing::Test::IsSkipped()) return;
+  const std::string base =
+      std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/soft_inplane_mu03.job.json";
+  const std::string study = w.write("d.json", R"({"schema":"rotorsweep.study/1","name":"mpi",
+      "base":{"$ref":")" + base + R"("},
+      "axes":[{"path":"/condition/advance_ratio","values":[0.1,0.35]},
+              {"path":"/aero/apparent_mass","values":[false,true]}],
+      "outputs":{"lag1_sigma":"/damping/modes/label=lag1/sigma"}})");
+  const auto local =
+      w.run({"run", study, "--db", w.path("local.sqlite"), "-j", "1", "--progress", "none"});
+  ASSERT_EQ(local.code, 0) << local.out << local.err;
+  auto mpi = start_mpi(
+      w, 3, {"run", study, "--mpi", "--db", w.path("mpi.sqlite"), "--progress", "none"}, "mpi");
+  ASSERT_EQ(mpi->wait(std::chrono::seconds(300)), 0) << mpi->out() << mpi->err();
+  EXPECT_TRUE(contains(mpi->out(), "ran 4 jobs on 2 workers")) << mpi->out();
+  const std::string a = physics(w.path("local.sqlite"));
+  EXPECT_TRUE(contains(a, "\"damping\"")) << a;
+  EXPECT_EQ(a, physics(w.path("mpi.sqlite")));
+  EXPECT_EQ(scalar(w.path("mpi.sqlite"), "SELECT count(*) FROM study_mpi WHERE status = 'ok'"),
+            "4");
+  // Provenance says where each job ran: a compute rank with one slot, one run.
+  EXPECT_EQ(scalar(w.path("mpi.sqlite"), "SELECT count(*) FROM provenance WHERE workers = 1"), "4");
+  EXPECT_EQ(scalar(w.path("mpi.sqlite"), "SELECT count(DISTINCT run_id) FROM provenance"), "1");
+  EXPECT_EQ(scalar(w.path("mpi.sqlite"), "SELECT status || exit_code FROM runs"), "completed0");
+}
+
+TEST(MpiCli, MixedCostJobsFinishNoLaterThanTheStaticSplitByKey) {
+  Workdir w;
+  require_mpi(w);
+  if (::testing::Test::IsSkipped()) return;
+  // One 800 ms job first, then eight of 100 ms (sleeps: independent of the cores).
+  const std::string long_study = w.write("m.json", R"({"schema":"rotorsweep.study/1",
+      "name":"mix","base":{"schema":"rotorsweep.testjob/1"},
+      "axes":[{"path":"/sleep_ms","values":[800,100,100,100,100,100,100,100,100]},
+              {"path":"/x","values":[0,1,2,3,4,5,6,7,8]}],
+      "zip":[["sleep_ms","x"]]})");
+  const std::string db = w.path("mix.sqlite");
+  auto mpi = start_mpi(
+      w, 3, {"run", long_study, "--mpi", "-j", "1", "--db", db, "--progress", "none"}, "mix");
+  ASSERT_EQ(mpi->wait(), 0) << mpi->out() << mpi->err();
+  // The static split: each of 2 parts runs its keys back to back.
+  std::map<std::uint32_t, double> part_s;
+  {
+    sched::Database d(db, sched::Database::Mode::read_only);
+    sched::Statement st = d.prepare("SELECT job_key, json_extract(spec, '$.sleep_ms') FROM jobs");
+    while (st.step()) part_s[sched::shard_of(st.column_text(0), 2)] += st.column_double(1) / 1e3;
+  }
+  const double static_s = std::max(part_s[0], part_s[1]);
+  // The dealt-out run: from the first job's start to the last one's end.
+  const double dynamic_s = std::stod(
+      scalar(db,
+             "SELECT (julianday(max(ended_at)) - julianday(min(started_at))) * 86400 FROM "
+             "provenance"));
+  EXPECT_GE(static_s, 0.8);
+  EXPECT_LE(dynamic_s, static_s + 0.1) << "static split " << static_s << " s";
+  // Dealt one at a time, the long job overlaps all eight short ones: 0.8 s plus overhead.
+  EXPECT_LT(dynamic_s, 1.1);
+}
+
+TEST(MpiCli, SigtermToTheRanksKeepsCommittedJobsAndExits130) {
+  Workdir w;
+  require_mpi(w);
+  if (::testing::Test::IsSkipped()) return;
+  const std::string study = w.write("s.json", sleep_study("mpiint", 20, 200));
+  const std::string db = w.path("int.sqlite");
+  auto mpi =
+      start_mpi(w, 3, {"run", study, "--mpi", "-j", "1", "--db", db, "--progress", "none"}, "int");
+  ASSERT_TRUE(
+      eventually([&] { return std::atoi(scalar(db, "SELECT count(*) FROM jobs").c_str()) >= 4; }));
+  // What scancel does: SIGTERM to every task (here: the children of mpirun).
+  const std::string children = w.path("kids.txt");
+  const std::string mpirun_pid = Child::slurp(w.path("int.pid"));
+  Child list({"/usr/bin/pgrep", "-P", mpirun_pid.substr(0, mpirun_pid.find('\n'))}, children,
+             w.path("pg.err"), "");
+  ASSERT_EQ(list.wait(), 0);
+  std::istringstream pids(Child::slurp(children));
+  for (int pid = 0; pids >> pid;) ::kill(pid, SIGTERM);
+  EXPECT_EQ(mpi->wait(), 130) << mpi->out() << mpi->err();
+  const int kept = std::atoi(scalar(db, "SELECT count(*) FROM jobs WHERE status = 'ok'").c_str());
+  EXPECT_GE(kept, 4);
+  EXPECT_LT(kept, 20);
+  EXPECT_EQ(scalar(db, "SELECT status || ' ' || exit_code FROM runs"), "interrupted 130");
+  EXPECT_EQ(scalar(db, "PRAGMA integrity_check"), "ok");
+  auto rerun = start_mpi(w, 3, {"run", study, "--mpi", "--db", db, "--progress", "none"}, "re");
+  ASSERT_EQ(rerun->wait(), 0) << rerun->out() << rerun->err();
+  EXPECT_TRUE(contains(rerun->out(), std::to_string(kept) + " cached ok")) << rerun->out();
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM jobs WHERE status = 'ok'"), "20");
+}
+
+}  // namespace
+}  // namespace rotorsweep::study_test
