@@ -214,7 +214,7 @@ std::int64_t Store::save_study(const Study& study, const std::vector<PointKey>& 
     ins.bind(3, study.axis_values(p.index).dump()).bind(4, p.key);
     ins.run();
   }
-  db_->exec("DROP VIEW IF EXISTS " + sql_identifier(view));
+  db_->exec("DROP VIEW IF EXISTS main." + sql_identifier(view));  // never an attached one
   db_->exec(study_view_sql(study, study_id, view));
   return study_id;
 }

@@ -273,6 +273,24 @@ TEST(Merge, ShardStartedFromACopyOfMainAddsOnlyItsNewWork) {
   EXPECT_EQ(physics(main_db), physics(copy));
 }
 
+TEST(Merge, TheSourceIsNeverWritten) {
+  // Merging a store into a fresh one (how a Slurm shard starts from the main store) leaves
+  // the source as it was: its study view too, which the new store creates under the same name.
+  TempDir dir;
+  const std::string source = dir.file("source.sqlite");
+  Sweep(echo_registry(std::make_shared<Counters>()), quiet()).run(echo_study("m", kAxes), source);
+  const std::string before = dump(source);
+  const std::string view_sql = "SELECT count(*) FROM study_m";
+  ASSERT_EQ(query_int(source, view_sql), 40);
+  {
+    Store fresh = Store::open_for_writing(dir.file("fresh.sqlite"));
+    EXPECT_EQ(merge_store(fresh, source).jobs_added, 40u);
+  }
+  EXPECT_EQ(dump(source), before);
+  EXPECT_EQ(query_int(source, view_sql), 40);
+  EXPECT_EQ(query_int(dir.file("fresh.sqlite"), view_sql), 40);
+}
+
 TEST(Merge, RefusesWhatIsNotAStoreAndWritesNothing) {
   TempDir dir;
   const std::string main_db = dir.file("main.sqlite");
