@@ -15,9 +15,11 @@
 #include "app/StudyJobKinds.hpp"
 #include "scheduler/Explain.hpp"
 #include "scheduler/JobKey.hpp"
+#include "scheduler/MpiRunner.hpp"
 #include "scheduler/OutputSelector.hpp"
 #include "scheduler/QueryResult.hpp"
 #include "scheduler/ReadOnlyQuery.hpp"
+#include "scheduler/Shard.hpp"
 #include "scheduler/Store.hpp"
 #include "scheduler/StoreSchema.hpp"
 #include "scheduler/Study.hpp"
@@ -49,6 +51,8 @@ struct RunArgs {
   std::size_t limit = 5;
   std::uint64_t max_points = 10'000'000;  ///< largest product planned (--max-points)
   std::string ref_root;  ///< confines the study's base "$ref" ("" = the working directory)
+  std::string shard;  ///< --shard K/N ("" : every job)
+  bool mpi = false;   ///< --mpi: rank 0 plans and writes, the other ranks compute
 };
 
 /// Options of `status`, `query`, `export`, `spec`.
@@ -174,16 +178,37 @@ int run_command(const RunArgs& args) {
     std::cerr << "rotorsweep: " << e.what() << "\n";
     return 2;
   }
+  if (!args.shard.empty()) {
+    try {
+      const sched::Shard shard = sched::parse_shard(args.shard);
+      options.job_filter = [shard](const std::string& key) { return sched::in_shard(key, shard); };
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "rotorsweep: " << e.what() << "\n";
+      return 2;
+    }
+  }
   const sched::JobKindRegistry kinds = study_job_kinds();
   sched::Sweep sweep(kinds, options);
   sched::SweepReport report;
   const auto print_plan = [&](const sched::SweepPlan& plan) {
-    std::cout << plan_line(*study, plan) << "\n";
+    std::cout << plan_line(*study, plan)
+              << (args.shard.empty() ? "" : " (shard " + args.shard + ")") << "\n";
     print_study_changes(*study, plan, args.dry_run);
     std::cout.flush();
   };
+  std::unique_ptr<sched::MpiRunner> mpi;
+  if (args.mpi) {
+    try {
+      mpi = std::make_unique<sched::MpiRunner>();
+    } catch (const std::exception& e) {
+      std::cerr << "rotorsweep: " << e.what() << "\n";
+      return 2;
+    }
+    if (mpi->rank() > 0) return mpi->serve(kinds, args.workers);  // a compute rank
+  }
   try {
-    report = sweep.run(*study, db, print_plan);
+    report = mpi && mpi->size() > 1 ? mpi->coordinate(kinds, options, *study, db, print_plan)
+                                    : sweep.run(*study, db, print_plan);
   } catch (const std::exception& e) {
     std::cerr << "rotorsweep: invalid input: " << e.what() << "\n";
     return 2;
@@ -265,6 +290,21 @@ std::optional<Target> resolve_target(const StoreArgs& args, const std::string& n
   return t;
 }
 
+/// The stores merged into this one (`rotorsweep merge`), if any.
+void print_merges(sched::Store& store) {
+  if (sched::QueryResult::run(store.db(),
+                              "SELECT 1 FROM sqlite_master WHERE name = 'merges'")
+          .rows.empty()) {
+    return;
+  }
+  const sched::QueryResult merges = sched::QueryResult::run(store.db(), R"sql(
+SELECT source, max(merged_at) AS last_merged, sum(jobs_added) AS jobs_added,
+       sum(jobs_replaced) AS jobs_replaced, sum(conflicts) AS conflicts
+FROM merges GROUP BY source ORDER BY min(merge_id))sql");
+  if (merges.rows.empty()) return;
+  std::cout << "\nmerged stores (" << merges.rows.size() << "):\n" << merges.to_table();
+}
+
 int status_command(const StoreArgs& input) {
   const std::optional<Target> target = resolve_target(input, "");
   if (!target) return 2;
@@ -291,6 +331,7 @@ SELECT count(*) AS jobs, coalesce(sum(status = 'ok'), 0) AS ok,
        (SELECT count(*) FROM runs WHERE status = 'running') AS unfinished_runs
 FROM jobs)sql");
   std::cout << jobs.to_table();
+  print_merges(store);
   return 0;
 }
 
@@ -549,6 +590,11 @@ void add_study_commands(CLI::App& cli, int& exit_code) {
   run->add_option("--tag", run_args->tag, "a note stored with the run");
   run->add_option("--ref-root", run_args->ref_root, kRefRootHelp);
   run->add_option("--max-points", run_args->max_points, kMaxPointsHelp)->check(no_minus_sign());
+  run->add_flag("--mpi", run_args->mpi,
+                "under mpirun: rank 0 plans, deals jobs out one at a time and writes the store; "
+                "the other ranks compute (-j: threads per compute rank)");
+  run->add_option("--shard", run_args->shard,
+                  "K/N: run only part K (0 to N-1) of N, chosen by job key (growth-stable)");
   run->callback(
       [&exit_code, run_args] { guarded(exit_code, [&] { return run_command(*run_args); }); });
 
