@@ -11,6 +11,7 @@
 #include "app/StudyJobKinds.hpp"
 #include "engine/core/SpecError.hpp"
 #include "engine/jobs/RunJob.hpp"
+#include "scheduler/FigureSpec.hpp"
 #include "scheduler/JobKey.hpp"
 #include "scheduler/Study.hpp"
 #include "scheduler/Sweep.hpp"
@@ -44,6 +45,7 @@ int validate_file(const std::string& path) {
     sched::SweepPlan plan;
     try {
       const sched::Study study = sched::Study::from_json(doc, path);
+      (void)sched::parse_figures(study, path);  // figures: axes, outputs, reference files
       const sched::JobKindRegistry kinds = study_job_kinds();
       sched::SweepOptions options;
       options.progress = sched::ProgressMode::none;

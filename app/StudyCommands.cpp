@@ -13,6 +13,7 @@
 #include "app/Commands.hpp"
 #include "app/StudyJobKinds.hpp"
 #include "scheduler/Explain.hpp"
+#include "scheduler/FigureSpec.hpp"
 #include "scheduler/JobKey.hpp"
 #include "scheduler/OutputSelector.hpp"
 #include "scheduler/QueryResult.hpp"
@@ -62,7 +63,9 @@ std::string default_db(const sched::Study& study) { return "results/" + study.na
 /// Loads a study or prints why not; nullptr means exit 2.
 std::unique_ptr<sched::Study> load_study(const std::string& path) {
   try {
-    return std::make_unique<sched::Study>(sched::Study::load(path));
+    auto study = std::make_unique<sched::Study>(sched::Study::load(path));
+    (void)sched::parse_figures(*study, path);  // figures: axes, outputs, reference files
+    return study;
   } catch (const std::exception& e) {
     std::cerr << "rotorsweep: invalid study " << path << ": " << e.what() << "\n";
     return nullptr;

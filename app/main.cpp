@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/Commands.hpp"
+#include "app/PlotCommand.hpp"
 #include "engine/core/SpecError.hpp"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   rotorsweep::app::add_job_commands(cli, exit_code);
   rotorsweep::app::add_study_commands(cli, exit_code);
+  rotorsweep::app::add_figure_commands(cli, exit_code);  // plot, validate-suite, run --plot
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -24,5 +26,5 @@ int main(int argc, char** argv) {
     std::cerr << "rotorsweep: error: " << e.what() << "\n";
     return 2;
   }
-  return exit_code;
+  return rotorsweep::app::plot_after_run(cli, exit_code);
 }

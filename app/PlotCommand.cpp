@@ -1,0 +1,154 @@
+/// \file PlotCommand.cpp
+/// `rotorsweep plot STUDY`: each figure of the study as NAME.dat (the stored values), NAME.gp
+/// (the gnuplot script) and the image gnuplot draws from them; `run --plot`.
+
+#include "app/PlotCommand.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "scheduler/FigureData.hpp"
+#include "scheduler/FigureRender.hpp"
+#include "scheduler/FigureSpec.hpp"
+#include "scheduler/Study.hpp"
+
+namespace rotorsweep::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A single-quoted shell word.
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out.push_back(c);
+    }
+  }
+  return out + "'";
+}
+
+bool write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  return static_cast<bool>(out);
+}
+
+/// Runs `gnuplot SCRIPT` in `dir`; returns its exit status and puts its messages in `log`.
+int run_gnuplot(const fs::path& dir, const std::string& script, std::string& log) {
+  const std::string cmd =
+      "cd " + shell_quote(dir.string()) + " && gnuplot " + shell_quote(script) + " 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return -1;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) log.append(buf, n);
+  const int status = ::pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool have_gnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
+
+}  // namespace
+
+int plot_study(const std::string& study_path, const PlotOptions& options,
+               std::vector<PlottedFigure>* plotted) {
+  std::unique_ptr<sched::Study> study;
+  std::vector<sched::FigureSpec> figures;
+  try {
+    study = std::make_unique<sched::Study>(sched::Study::load(study_path));
+    figures = sched::parse_figures(*study, study_path);
+  } catch (const std::exception& e) {
+    std::cerr << "rotorsweep: invalid study " << study_path << ": " << e.what() << "\n";
+    return 2;
+  }
+  if (figures.empty()) {
+    std::cerr << "rotorsweep: study " << study_path << " has no \"figures\" (docs/figures.md)\n";
+    return 2;
+  }
+  std::vector<const sched::FigureSpec*> chosen;
+  for (const std::string& name : options.figures) {
+    const sched::FigureSpec* found = nullptr;
+    for (const auto& f : figures) found = f.name == name ? &f : found;
+    if (found == nullptr) {
+      std::string names;
+      for (const auto& f : figures) names += (names.empty() ? "" : ", ") + f.name;
+      std::cerr << "rotorsweep: --figure " << name << ": study " << study->name()
+                << " has no such figure (figures: " << names << ")\n";
+      return 2;
+    }
+    chosen.push_back(found);
+  }
+  if (chosen.empty()) {
+    for (const auto& f : figures) chosen.push_back(&f);
+  }
+  const std::string db = options.db.empty() ? "results/" + study->name() + ".sqlite" : options.db;
+  const fs::path dir = options.out_dir.empty() ? fs::path("results/figures") / study->name()
+                                               : fs::path(options.out_dir);
+  sched::FigureData data;
+  try {
+    data = sched::load_figure_data(*study, db);
+  } catch (const std::exception& e) {
+    std::cerr << "rotorsweep: cannot read " << db << ": " << e.what() << "\n";
+    return 2;
+  }
+  for (const std::string& note : data.notes) std::cout << "note: " << note << "\n";
+  if (data.ok < data.points.size()) {
+    std::cout << "study " << study->name() << " is " << (data.ok == 0 ? "not" : "partly")
+              << " computed: " << data.ok << " of " << data.points.size() << " points ok ("
+              << data.failed << " failed, " << data.pending
+              << " not computed); plotting what is there, the rest as gaps\n";
+  }
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const bool gnuplot = have_gnuplot();
+  int rc = 0;
+  for (const sched::FigureSpec* fig : chosen) {
+    const sched::RenderedFigure r = sched::render_figure(*fig, *study, data, options.format);
+    const std::string image = fig->name + "." + options.format;
+    if (!write_text(dir / (fig->name + ".dat"), r.data) ||
+        !write_text(dir / (fig->name + ".gp"), r.script)) {
+      std::cerr << "rotorsweep: cannot write in " << dir.string() << "\n";
+      return 2;
+    }
+    PlottedFigure p{fig->name, (dir / image).string(), r.caption, false};
+    if (gnuplot) {
+      fs::remove(dir / image, ec);
+      std::string log;
+      const int status = run_gnuplot(dir, fig->name + ".gp", log);
+      p.rendered = status == 0 && fs::exists(dir / image);
+      if (!p.rendered) {
+        std::cerr << "rotorsweep: gnuplot failed on " << (dir / (fig->name + ".gp")).string()
+                  << ":\n"
+                  << log;
+        rc = 2;
+      }
+    }
+    std::cout << (p.rendered ? "wrote " + p.image : "wrote no image for " + fig->name) << " ("
+              << fig->name << ".dat, " << fig->name << ".gp): " << r.caption << "\n";
+    if (plotted != nullptr) plotted->push_back(p);
+  }
+  if (!gnuplot) {
+    std::cerr << "rotorsweep: gnuplot is not installed (scripts/install-deps.sh installs it): "
+                 "wrote the data files and scripts only\n";
+    rc = 2;
+  }
+  return rc;
+}
+
+int plot_after_run(CLI::App& cli, int exit_code) {
+  CLI::App* run = cli.get_subcommand("run");
+  if (run == nullptr || !run->parsed() || run->count("--plot") == 0) return exit_code;
+  if (run->count("--dry-run") > 0 || (exit_code != 0 && exit_code != 1)) return exit_code;
+  PlotOptions options;
+  if (run->count("--db") > 0) options.db = run->get_option("--db")->as<std::string>();
+  const int rc = plot_study(run->get_option("STUDY")->as<std::string>(), options);
+  return exit_code == 0 && rc != 0 ? rc : exit_code;
+}
+
+}  // namespace rotorsweep::app
