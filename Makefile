@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test bench sanitize format clean
+.PHONY: all deps configure build run test validate bench sanitize format clean
 
 all: build
 
@@ -21,6 +21,11 @@ run: build
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The validation report (docs/figures.md): runs studies/validation/, writes
+# results/validation/report.md and summary.json; exit 1 if a check fails.
+validate: build
+	@$(BUILD)/app/rotorsweep validate-suite studies/validation -o results/validation
 
 bench: build
 	@bash scripts/bench.sh $(BUILD)

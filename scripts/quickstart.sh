@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `make run`: runs studies/quickstart.json into results/quickstart.sqlite, prints a summary
-# table, writes results/quickstart.csv and, when gnuplot is installed, results/quickstart.png.
+# table, writes results/quickstart.csv and, when gnuplot is installed, the study's figures
+# (results/quickstart.png and two more, each with its .dat and .gp).
 # Usage: scripts/quickstart.sh [BUILD_DIR]   (default: build); RS_RESULTS=DIR writes there
 # instead of results/ (the tests do).
 set -euo pipefail
@@ -40,27 +41,10 @@ echo "Lag, flap and torsion damping (sigma, 1/rev; negative = stable) and collec
 echo
 echo "wrote $OUT/quickstart.csv ($(($(wc -l < "$OUT/quickstart.csv") - 1)) points), database $DB"
 
+# The plots are the study's figures (studies/quickstart.json "figures"): rotorsweep plot writes
+# each image with the data file and gnuplot script that made it (docs/figures.md).
 if command -v gnuplot > /dev/null 2>&1; then
-  gnuplot -e "dir='$OUT'" - <<'GNUPLOT'
-set terminal pngcairo size 1000,420 noenhanced font ",10"
-set output dir."/quickstart.png"
-set datafile separator ","
-set key autotitle columnhead bottom left
-set multiplot layout 1,2 title "Seed 000 soft-in-plane blade (rigid equivalent), quasi-steady aero, uniform inflow, CT = 0.005"
-set xlabel "advance ratio mu"
-set ylabel "lag mode sigma (1/rev)"
-set grid
-plot dir."/quickstart.csv" using (column("mu")):(strcol("apparent_mass") eq "false" ? column("lag1_sigma") : 1/0) with linespoints title "lag1, no apparent mass", \
-     "" using (column("mu")):(strcol("apparent_mass") eq "true" ? column("lag1_sigma") : 1/0) with linespoints title "lag1, apparent mass"
-set ylabel "torsion and flap sigma (1/rev)"
-set key center right
-plot dir."/quickstart.csv" using (column("mu")):(strcol("apparent_mass") eq "false" ? column("torsion1_sigma") : 1/0) with linespoints title "torsion1, no apparent mass", \
-     "" using (column("mu")):(strcol("apparent_mass") eq "true" ? column("torsion1_sigma") : 1/0) with linespoints title "torsion1, apparent mass", \
-     "" using (column("mu")):(strcol("apparent_mass") eq "false" ? column("flap1_sigma") : 1/0) with linespoints title "flap1, no apparent mass", \
-     "" using (column("mu")):(strcol("apparent_mass") eq "true" ? column("flap1_sigma") : 1/0) with linespoints title "flap1, apparent mass"
-unset multiplot
-GNUPLOT
-  echo "wrote $OUT/quickstart.png"
+  "$RS" plot studies/quickstart.json --db "$DB" -o "$OUT"
 else
   echo "(gnuplot not installed: no plot)"
 fi
