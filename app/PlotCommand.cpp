@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "scheduler/FigureData.hpp"
 #include "scheduler/FigureRender.hpp"
@@ -39,16 +40,25 @@ bool write_text(const fs::path& path, const std::string& text) {
   return static_cast<bool>(out);
 }
 
-/// Runs `gnuplot SCRIPT` in `dir`; returns its exit status and puts its messages in `log`.
-int run_gnuplot(const fs::path& dir, const std::string& script, std::string& log) {
+/// `gnuplot SCRIPT` started in `dir`, its messages read from a pipe.
+struct GnuplotRun {
+  FILE* pipe = nullptr;
+};
+
+GnuplotRun start_gnuplot(const fs::path& dir, const std::string& script) {
   const std::string cmd =
       "cd " + shell_quote(dir.string()) + " && gnuplot " + shell_quote(script) + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return -1;
+  return {::popen(cmd.c_str(), "r")};
+}
+
+/// Waits for a started gnuplot; returns its exit status and puts its messages in `log`.
+int finish_gnuplot(GnuplotRun& run, std::string& log) {
+  if (run.pipe == nullptr) return -1;
   char buf[4096];
   std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) log.append(buf, n);
-  const int status = ::pclose(pipe);
+  while ((n = std::fread(buf, 1, sizeof buf, run.pipe)) > 0) log.append(buf, n);
+  const int status = ::pclose(run.pipe);
+  run.pipe = nullptr;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -108,6 +118,10 @@ int plot_study(const std::string& study_path, const PlotOptions& options,
   fs::create_directories(dir, ec);
   const bool gnuplot = have_gnuplot();
   int rc = 0;
+  // Data files and scripts first, then gnuplot on each, as many at a time as there are
+  // cores (each is a process of its own; their messages are small, so pipes never fill).
+  std::vector<PlottedFigure> done;
+  std::vector<std::string> captions;
   for (const sched::FigureSpec* fig : chosen) {
     const sched::RenderedFigure r = sched::render_figure(*fig, *study, data, options.format);
     const std::string image = fig->name + "." + options.format;
@@ -116,21 +130,31 @@ int plot_study(const std::string& study_path, const PlotOptions& options,
       std::cerr << "rotorsweep: cannot write in " << dir.string() << "\n";
       return 2;
     }
-    PlottedFigure p{fig->name, (dir / image).string(), r.caption, false};
-    if (gnuplot) {
-      fs::remove(dir / image, ec);
+    fs::remove(dir / image, ec);
+    done.push_back({fig->name, (dir / image).string(), r.caption, false});
+  }
+  const std::size_t batch = std::max(1u, std::thread::hardware_concurrency());
+  for (std::size_t first = 0; gnuplot && first < done.size(); first += batch) {
+    const std::size_t last = std::min(done.size(), first + batch);
+    std::vector<GnuplotRun> runs;
+    for (std::size_t k = first; k < last; ++k) {
+      runs.push_back(start_gnuplot(dir, done[k].name + ".gp"));
+    }
+    for (std::size_t k = first; k < last; ++k) {
       std::string log;
-      const int status = run_gnuplot(dir, fig->name + ".gp", log);
-      p.rendered = status == 0 && fs::exists(dir / image);
-      if (!p.rendered) {
-        std::cerr << "rotorsweep: gnuplot failed on " << (dir / (fig->name + ".gp")).string()
+      const int status = finish_gnuplot(runs[k - first], log);
+      done[k].rendered = status == 0 && fs::exists(done[k].image);
+      if (!done[k].rendered) {
+        std::cerr << "rotorsweep: gnuplot failed on " << (dir / (done[k].name + ".gp")).string()
                   << ":\n"
                   << log;
         rc = 2;
       }
     }
-    std::cout << (p.rendered ? "wrote " + p.image : "wrote no image for " + fig->name) << " ("
-              << fig->name << ".dat, " << fig->name << ".gp): " << r.caption << "\n";
+  }
+  for (const PlottedFigure& p : done) {
+    std::cout << (p.rendered ? "wrote " + p.image : "wrote no image for " + p.name) << " ("
+              << p.name << ".dat, " << p.name << ".gp): " << p.caption << "\n";
     if (plotted != nullptr) plotted->push_back(p);
   }
   if (!gnuplot) {

@@ -13,6 +13,8 @@ namespace rotorsweep::sched {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// More curves than this in one panel: no key (it would hide the plot).
+constexpr std::size_t kMaxKeyEntries = 24;
 
 /// A value as a legend shows it: strings without quotes.
 std::string value_text(const nlohmann::json& v) {
@@ -282,10 +284,14 @@ RenderedFigure render_figure(const FigureSpec& fig, const Study& study, const Fi
          << "set label 1 \"no values to draw\" at graph 0.5, graph 0.5 center\n";
       items.push_back("NaN notitle");
     }
+    if (items.size() > kMaxKeyEntries) {
+      gp << "set key off  # " << items.size() << " curves: too many for a key\n";
+    }
     gp << "plot ";
     for (std::size_t k = 0; k < items.size(); ++k) gp << (k ? ", \\\n     " : "") << items[k];
     gp << "\n";
     if (!any_finite) gp << "unset label 1\nset autoscale x\nset autoscale y\n";
+    if (items.size() > kMaxKeyEntries) gp << "set key on\n";
   }
   if (n > 1) gp << "unset multiplot\n";
   out.script = gp.str();
