@@ -40,6 +40,8 @@ std::vector<std::string> split_csv(const std::string& line, bool& ok) {
       } else {
         cell.push_back(c);
       }
+    } else if (was_quoted && c != ',') {
+      if (c != ' ' && c != '\t') ok = false;  // text after a closing quote
     } else if (c == '"' && trim(cell).empty()) {
       quoted = was_quoted = true;
       cell.clear();
@@ -234,7 +236,7 @@ ReferenceTable read_reference_csv(const std::string& path) {
     std::vector<std::string> cells = split_csv(text, ok);
     if (!ok)
       throw std::runtime_error("\"" + path + "\" line " + std::to_string(number) +
-                               ": unterminated quote");
+                               ": unterminated quote, or text after a closing quote");
     if (t.columns.empty()) {
       t.columns = std::move(cells);
       continue;
