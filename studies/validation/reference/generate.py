@@ -144,3 +144,24 @@ inboard (R = 0) or outboard (R = 1) of the pitch bearing. Their perturbation equ
 (REFERENCE.md section 10, A for the equations) linearized about the equilibrium and solved
 here (characteristic quartic); the mode whose eigenvector is mostly lag is "lag".""", rows)
 print("wrote", sorted(f for f in os.listdir(HERE) if f.endswith(".csv")))
+
+
+# 5. Hover blade-element momentum theory, small angles, twist, root cutout r0 and tip loss B
+#    (Johnson, Helicopter Theory 1980, 2.4 and 2.6; Leishman 3.2), uniform momentum inflow
+#    lambda = sqrt(CT / 2) over the whole disk, lift from r0 to B, drag from r0 to 1:
+#    CT = (sigma a / 2) [theta0 (B^3 - r0^3) / 3 + theta_tw (B^4 - r0^4) / 4 - lambda (B^2 - r0^2) / 2]
+#    CQ = CT lambda + sigma cd0 (1 - r0^4) / 8. Solved for theta0 at each target CT.
+sigma, a, cd0, tw, r0, B = 0.08, 2 * math.pi, 0.011, math.radians(-10.0), 0.15, 0.97
+rows = []
+for k in range(1, 7):
+    CT = 0.002 * k
+    lam = math.sqrt(CT / 2.0)
+    th0 = (2 * CT / (sigma * a) - tw * (B ** 4 - r0 ** 4) / 4 + lam * (B * B - r0 * r0) / 2) * 3 / (B ** 3 - r0 ** 3)
+    CQ = CT * lam + sigma * cd0 * (1 - r0 ** 4) / 8
+    rows.append((CT, math.degrees(th0), CQ, lam))
+write("bemt_hover_small_angle.csv", ["CT", "theta0_deg", "CQ", "lambda"],
+      """Hover blade-element momentum theory, small angles (Johnson 1980, 2.4 and 2.6; trust A):
+sigma 0.08, a = 2 pi, cd0 0.011, twist -10 deg, root cutout 0.15, tip loss B = 0.97, uniform
+inflow lambda = sqrt(CT/2); theta0 from the closed-form thrust, CQ = CT lambda + sigma cd0 (1 - r0^4) / 8.""",
+      rows)
+print("wrote bemt_hover_small_angle.csv")
