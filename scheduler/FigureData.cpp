@@ -52,7 +52,12 @@ FigureData load_figure_data(const Study& study, const std::string& db) {
                          ": nothing is computed yet");
     return finish();
   }
-  if (stored->definition_hash != study.hash()) {
+  nlohmann::json stored_points = stored->definition, file_points = study.definition();
+  for (const char* presentation : {"figures", "description"}) {
+    stored_points.erase(presentation);
+    file_points.erase(presentation);
+  }
+  if (stored_points != file_points) {
     data.notes.push_back("the study stored in " + db +
                          " is defined differently from the file; points whose axis values "
                          "differ count as not computed (run the study to update it)");

@@ -55,6 +55,20 @@ struct RefBlock {
   std::vector<const ReferencePoint*> points;
 };
 
+/// Text broken into lines of at most `width` characters at spaces.
+std::string wrapped(const std::string& text, std::size_t width) {
+  std::string out, line, word;
+  std::istringstream words(text);
+  while (words >> word) {
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out += (out.empty() ? "" : "\n") + line;
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  return out + (out.empty() || line.empty() ? "" : "\n") + line;
+}
+
 std::string where_text(const nlohmann::json& where, const std::string& skip) {
   std::string out;
   for (const auto& [k, v] : where.items()) {
@@ -208,8 +222,18 @@ RenderedFigure render_figure(const FigureSpec& fig, const Study& study, const Fi
   const std::string dat_name = fig.name + ".dat";
   gp << "# made by `rotorsweep plot` from study \"" << study.name() << "\"; edit and run `gnuplot "
      << fig.name << ".gp` in this directory.\n";
-  const int width = static_cast<int>(n > 1 ? 460 * cols + 240 : 900);
-  const int height = static_cast<int>(360 * rows + 80);
+  // Curves per panel (the key of a multi-panel figure goes below each panel, in two columns).
+  std::size_t key_entries = 0;
+  for (std::size_t pi = 0; pi < n; ++pi) {
+    std::size_t k = 0;
+    for (const Block& b : blocks) k += b.panel == pi ? fig.y.size() : 0;
+    key_entries = std::max(key_entries, k + refs.size());
+  }
+  const bool key_below = n > 1 && key_entries <= kMaxKeyEntries;
+  const int width = static_cast<int>(n > 1 ? 520 * cols : 900);
+  const int height = static_cast<int>(
+      (360 + (key_below ? 9 * static_cast<int>(key_entries + 1) : 0)) * static_cast<int>(rows) +
+      100);
   if (format == "svg") {
     gp << "set terminal svg size " << width << "," << height
        << " noenhanced font \"Sans,11\" background \"white\"\n";
@@ -221,16 +245,19 @@ RenderedFigure render_figure(const FigureSpec& fig, const Study& study, const Fi
        << " noenhanced font \"Sans,10\"\n";
   }
   gp << "set output " << gp_string(fig.name + "." + format) << "\n";
-  gp << "set grid\nset key outside right top samplen 2\n";
+  gp << "set grid\nset key " << (key_below ? "below maxcols 2" : "outside right top")
+     << " samplen 2\n";
   gp << "set xlabel " << gp_string(fig.x_label) << "\nset ylabel " << gp_string(fig.y_label)
      << "\n";
   if (fig.log_x) gp << "set logscale x\n";
   if (fig.log_y) gp << "set logscale y\n";
   std::string title = fig.title + "\n" + out.caption;
   if (fig.source.is_object() && fig.source.contains("paper")) {
-    title +=
-        "\nreference: " + fig.source.value("paper", std::string()) +
-        (fig.source.contains("figure") ? ", " + fig.source.value("figure", std::string()) : "");
+    title += "\n" + wrapped("reference: " + fig.source.value("paper", std::string()) +
+                                (fig.source.contains("figure")
+                                     ? ", " + fig.source.value("figure", std::string())
+                                     : ""),
+                            static_cast<std::size_t>(width / 8));
   }
   if (n > 1) {
     gp << "set multiplot layout " << rows << "," << cols << " title " << gp_string(title) << "\n";
