@@ -14,6 +14,7 @@
 #include "app/Commands.hpp"
 #include "app/StudyJobKinds.hpp"
 #include "scheduler/Explain.hpp"
+#include "scheduler/FigureSpec.hpp"
 #include "scheduler/JobKey.hpp"
 #include "scheduler/MpiRunner.hpp"
 #include "scheduler/OutputSelector.hpp"
@@ -75,7 +76,9 @@ std::string default_db(const sched::Study& study) { return "results/" + study.na
 std::unique_ptr<sched::Study> load_study(const std::string& path,
                                          const std::string& ref_root = "") {
   try {
-    return std::make_unique<sched::Study>(sched::Study::load(path, ref_root));
+    auto study = std::make_unique<sched::Study>(sched::Study::load(path, ref_root));
+    (void)sched::parse_figures(*study, path);  // figures: axes, outputs, reference files
+    return study;
   } catch (const std::exception& e) {
     std::cerr << "rotorsweep: invalid study " << path << ": " << e.what() << "\n";
     return nullptr;
