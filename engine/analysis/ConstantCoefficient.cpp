@@ -35,7 +35,7 @@ FloquetResult constant_coefficient_modes(OdeSystem& sys, const Eigen::VectorXd& 
                                   s[j].imag() > 0.0));
   }
   label_modes(out.modes, sys.states());
-  out.summary.termination = "ok";
+  out.summary.termination = Termination::kOk;
   out.summary.rhs_evaluations = 2L * n;
   std::ostringstream msg;
   msg << "eigen-analysis of the Jacobian at psi = " << psi << " rad: " << n << " states, "

@@ -62,11 +62,11 @@ PeriodicOrbit solve_equilibrium(ParametricSystem& sys, const Eigen::VectorXd& x_
   sol.summary.residual_norm = (F.array().abs() / ko.fscale.array()).maxCoeff();
   Summary& sum = sol.summary;
   if (budget) {
-    sum.termination = "budget";
-  } else if (sum.termination == "solver_error") {
-    sum.termination = "failed";
+    sum.termination = Termination::kBudget;
+  } else if (sum.termination == Termination::kSolverError) {
+    sum.termination = Termination::kFailed;
   }
-  sol.converged = sum.termination == "ok";
+  sol.converged = sum.termination == Termination::kOk;
   sol.coarse = {sol.x0};
   sol.fine = {sol.x0};
   sum.message = "equilibrium (period 0): " + sum.message;

@@ -107,7 +107,7 @@ FloquetResult floquet_from_monodromy(const Eigen::MatrixXd& monodromy, const Eig
   label_modes(out.modes, states);
 
   const double liouville = std::abs(std::log(std::abs(out.determinant)) - T * Abar.trace());
-  out.summary.termination = "ok";
+  out.summary.termination = Termination::kOk;
   out.summary.residual_norm = liouville;
   std::ostringstream msg;
   msg.precision(3);

@@ -140,7 +140,7 @@ class KrylovStep : public StepSolver {
 
 struct NewtonResult {
   bool converged = false;
-  std::string termination = "failed";
+  Termination termination = Termination::kFailed;
   int iterations = 0;
   int jacobians = 0;
   double residual = 0.0;  ///< scaled max norm
@@ -174,7 +174,7 @@ NewtonResult newton(BalanceEquations& b, Eigen::VectorXd& z, const PeriodicSolve
   bool fresh = false, have = step.ready(b.size());
   for (r.iterations = 0; r.iterations < opt.max_iterations; ++r.iterations) {
     if (work.exceeded()) {
-      r.termination = "budget";
+      r.termination = Termination::kBudget;
       r.message = "the budget was exhausted";
       break;
     }
@@ -189,7 +189,7 @@ NewtonResult newton(BalanceEquations& b, Eigen::VectorXd& z, const PeriodicSolve
     std::string why;
     if (!step.solve(b, z, F, opt.gmres_tolerance, dz, why)) {
       if (why == "budget") {
-        r.termination = "budget";
+        r.termination = Termination::kBudget;
         r.message = "the budget was exhausted in GMRES";
       } else {
         r.message = why.empty() ? "the linear solve failed" : why;
@@ -213,7 +213,7 @@ NewtonResult newton(BalanceEquations& b, Eigen::VectorXd& z, const PeriodicSolve
           norm = nt;
           if (norm <= tol && stepn <= tol) {
             r.converged = true;
-            r.termination = "ok";
+            r.termination = Termination::kOk;
             r.residual = norm;
             r.defect = state_defect(b, F);
             r.means = b.means(s);
@@ -230,12 +230,12 @@ NewtonResult newton(BalanceEquations& b, Eigen::VectorXd& z, const PeriodicSolve
     }
     if (!accepted) {
       if (work.exceeded()) {
-        r.termination = "budget";
+        r.termination = Termination::kBudget;
         r.message = "the budget was exhausted";
         break;
       }
       if (fresh) {
-        r.termination = "diverged";
+        r.termination = Termination::kDiverged;
         r.message = "the line search could not lower the residual";
         break;
       }
@@ -245,7 +245,7 @@ NewtonResult newton(BalanceEquations& b, Eigen::VectorXd& z, const PeriodicSolve
   r.residual = norm;
   r.defect = state_defect(b, F);
   if (r.message.empty()) {
-    r.termination = "max_iterations";
+    r.termination = Termination::kMaxIterations;
     r.message = "maximum iterations reached";
   }
   return r;

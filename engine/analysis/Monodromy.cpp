@@ -77,7 +77,7 @@ Monodromy compute_monodromy(const OdeSystem& sys, const Eigen::VectorXd& x0, dou
                          (errors[i].empty() ? std::string("unknown error") : errors[i]));
 
   for (const auto& s : systems) out.summary.rhs_evaluations += s->base_evaluations();
-  out.summary.termination = "ok";
+  out.summary.termination = Termination::kOk;
   out.summary.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -107,7 +107,7 @@ SampledMonodromy sampled_monodromy(const std::vector<Eigen::MatrixXd>& jacobians
   const Eigen::VectorXd z0 = Eigen::Map<const Eigen::VectorXd>(I.data(), n * n);
   const Eigen::VectorXd z = cv.integrate(0.0, z0, 2.0 * std::numbers::pi);
   out.matrix = Eigen::Map<const Eigen::MatrixXd>(z.data(), n, n);
-  out.summary.termination = "ok";
+  out.summary.termination = Termination::kOk;
   out.summary.rhs_evaluations = 0;  // no model evaluations
   out.summary.message =
       "monodromy of the interpolated Jacobian: " + std::to_string(sys.rhs_count()) + " evaluations";
@@ -125,7 +125,7 @@ SampledMonodromy sampled_monodromy_magnus(const std::vector<Eigen::MatrixXd>& ja
   SampledMonodromy out;
   out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
   out.matrix = magnus_product(interp, n, intervals);
-  out.summary.termination = "ok";
+  out.summary.termination = Termination::kOk;
   out.summary.message = "monodromy of the interpolated Jacobian: sixth-order Magnus, " +
                         std::to_string(intervals) + " steps";
   out.summary.wall_s =
@@ -219,7 +219,7 @@ SampledMonodromy sampled_monodromy_magnus_adaptive(const std::vector<Eigen::Matr
       max_steps = std::max(max_steps, steps);
       max_estimate = std::max(max_estimate, estimate);
     }
-    out.summary.termination = "ok";
+    out.summary.termination = Termination::kOk;
     out.summary.message = "monodromy of the interpolated Jacobian: sixth-order Magnus on " +
                           std::to_string(blocks.size()) + " uncoupled blocks, up to " +
                           std::to_string(max_steps) + " steps, error estimate " +
@@ -233,7 +233,7 @@ SampledMonodromy sampled_monodromy_magnus_adaptive(const std::vector<Eigen::Matr
   SampledMonodromy out;
   out.mean = Eigen::Map<const Eigen::MatrixXd>(interp.mean().data(), n, n);
   out.matrix = magnus_adaptive_block(jacobians, rtol, steps, estimate);
-  out.summary.termination = "ok";
+  out.summary.termination = Termination::kOk;
   out.summary.message = "monodromy of the interpolated Jacobian: sixth-order Magnus, " +
                         std::to_string(steps) + " steps, error estimate " +
                         std::to_string(estimate) + " relative";

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -77,7 +78,8 @@ PeriodicOrbit solve_shooting(ParametricSystem& sys, const Eigen::VectorXd& x_gue
   PeriodicOrbit sol;
   sol.method = "shooting";
   Summary& sum = sol.summary;
-  std::string stop, why;
+  std::optional<Termination> stop;  // set when the iteration stops short of the tolerance
+  std::string why;
   std::ostringstream msg;
   msg.precision(3);
   Eigen::VectorXd u(N), G, ybar, un, Gn, yn, du;
@@ -85,7 +87,7 @@ PeriodicOrbit solve_shooting(ParametricSystem& sys, const Eigen::VectorXd& x_gue
   int transients = 0, jacobians = 0, it = 0;
   double d = 0.0;
   if (!map(u, G, ybar)) {
-    stop = "failed";
+    stop = Termination::kFailed;
     why = "the integration from the guess failed";
   } else {
     // Transient periods, each kept only if it lowered the periodicity defect (growing
@@ -110,32 +112,32 @@ PeriodicOrbit solve_shooting(ParametricSystem& sys, const Eigen::VectorXd& x_gue
   Eigen::MatrixXd J(N, N);
   Eigen::FullPivLU<Eigen::MatrixXd> lu;
   bool have = false, fresh = false;
-  while (stop.empty() && d > opt.tolerance) {
+  while (!stop && d > opt.tolerance) {
     if (exceeded()) {
-      stop = "budget";
+      stop = Termination::kBudget;
       break;
     }
     if (it >= opt.max_iterations) {
-      stop = "max_iterations";
+      stop = Termination::kMaxIterations;
       break;
     }
     if (!have) {
-      for (int j = 0; j < N && stop.empty(); ++j) {
+      for (int j = 0; j < N && !stop; ++j) {
         if (exceeded()) {
-          stop = "budget";
+          stop = Termination::kBudget;
           break;
         }
         const double h = fd * us(j);
         un = u;
         un(j) += h;
         if (!map(un, Gn, yn)) {
-          stop = "failed";
+          stop = Termination::kFailed;
           why = "an integration of the Jacobian failed";
           break;
         }
         J.col(j) = (Gn - G) / h;
       }
-      if (!stop.empty()) break;
+      if (!!stop) break;
       lu.compute(J);
       ++jacobians;
       have = fresh = true;
@@ -156,11 +158,11 @@ PeriodicOrbit solve_shooting(ParametricSystem& sys, const Eigen::VectorXd& x_gue
     }
     if (!accepted) {
       if (exceeded()) {
-        stop = "budget";
+        stop = Termination::kBudget;
         break;
       }
       if (fresh) {
-        stop = "diverged";
+        stop = Termination::kDiverged;
         why = "no decrease of the residual even with a fresh Jacobian";
         break;
       }
@@ -176,18 +178,18 @@ PeriodicOrbit solve_shooting(ParametricSystem& sys, const Eigen::VectorXd& x_gue
     fresh = false;
   }
 
-  sol.converged = stop.empty() && d <= opt.tolerance;
+  sol.converged = !stop && d <= opt.tolerance;
   sol.x0 = u.head(n);
   sol.p = u.tail(m);
   sol.ybar = ybar;
   sol.periodicity_defect = G.size() == N ? scaled_max(G.head(n), ss) : 0.0;
   sum.iterations = it;
   sum.residual_norm = d;
-  sum.termination = sol.converged ? "ok" : stop;
+  sum.termination = sol.converged ? Termination::kOk : stop.value_or(Termination::kFailed);
   msg << "shooting: " << transients << " transient periods kept, " << it << " Newton iterations, "
       << jacobians << " Jacobians (" << N << " integrations each), scaled residual " << d
       << " (tolerance " << opt.tolerance << ")";
-  if (stop == "budget") msg << "; the budget was exhausted";
+  if (stop == Termination::kBudget) msg << "; the budget was exhausted";
   if (!why.empty()) msg << "; " << why;
   sum.message = msg.str();
   sum.rhs_evaluations = sys.rhs_count() - rhs_start;

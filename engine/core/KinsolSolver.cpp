@@ -260,13 +260,14 @@ struct KinsolSolver::Impl {
     s.rhs_evaluations = evaluations;
     const std::string name = kin_flag_name(flag);
     if (flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK) {
-      s.termination = "ok";
+      s.termination = Termination::kOk;
       s.message = name;
     } else if (scaled <= opt.ftol) {
-      s.termination = "ok";
+      s.termination = Termination::kOk;
       s.message = name + " with the scaled residual within ftol";
     } else {
-      s.termination = flag == KIN_MAXITER_REACHED ? "max_iterations" : "solver_error";
+      s.termination =
+          flag == KIN_MAXITER_REACHED ? Termination::kMaxIterations : Termination::kSolverError;
       s.message = name;
       if (!kinsol_message.empty()) s.message += "; " + kinsol_message;
       if (!residual_message.empty()) s.message += "; " + residual_message;

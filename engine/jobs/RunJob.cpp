@@ -227,9 +227,9 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
   summary = trim.summary;
   out["trim"] = trim_json(s, trim);
   if (!trim.converged) {
-    throw PhysicsError("trim did not converge: " + trim.summary.termination + " (" +
-                       trim.summary.message + "), residual " +
-                       std::to_string(trim.summary.residual_norm));
+    throw PhysicsError(
+        "trim did not converge: " + std::string(to_string(trim.summary.termination)) + " (" +
+        trim.summary.message + "), residual " + std::to_string(trim.summary.residual_norm));
   }
   if (s.analysis == Analysis::kResponse) out["response"] = response_json(s, trim, model);
 
@@ -318,7 +318,7 @@ nlohmann::json run_job(const nlohmann::json& spec, const RunOptions& options) {
   } catch (const std::exception& e) {
     result["status"] = "failed";
     result["error"] = e.what();
-    if (summary.termination == "ok") summary.termination = "failed";
+    if (summary.termination == Termination::kOk) summary.termination = Termination::kFailed;
     if (summary.message.empty()) summary.message = e.what();
   }
   summary.warnings.insert(summary.warnings.begin(), s.warnings.begin(), s.warnings.end());

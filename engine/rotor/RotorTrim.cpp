@@ -116,7 +116,8 @@ TrimSolution trim_rotor(const RotorModel& model, const TrimProblem& problem,
     sol = to_trim(again, shared, orbit, opt, period);
     sol.summary.absorb(hb);
     sol.summary.message = hb.message + "; fell back on shooting: " + sol.summary.message;
-    sol.summary.warnings.push_back("the harmonic balance did not converge (" + hb.termination +
+    sol.summary.warnings.push_back("the harmonic balance did not converge (" +
+                                   std::string(to_string(hb.termination)) +
                                    "); the trim fell back on shooting");
   }
   sol.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

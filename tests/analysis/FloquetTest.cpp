@@ -99,7 +99,7 @@ TEST(Floquet, FlappingDeterminantIsLiouvilleForAllAdvanceRatios) {
       const FloquetResult r = floquet(sys, Eigen::Vector2d::Zero(), tight);
       EXPECT_NEAR(r.determinant, exact, 1e-9) << gamma << " " << mu;
       EXPECT_LE(r.summary.residual_norm, 1e-7);  // Liouville defect |ln det - T tr Abar|
-      EXPECT_EQ(r.summary.termination, "ok");
+      EXPECT_EQ(r.summary.termination, Termination::kOk);
       EXPECT_GT(r.summary.rhs_evaluations, 0);
       const FloquetResult d = floquet(sys, Eigen::Vector2d::Zero());
       EXPECT_NEAR(d.determinant / exact, 1.0, mu > 1.0 ? 1e-6 : 1e-8) << gamma << " " << mu;

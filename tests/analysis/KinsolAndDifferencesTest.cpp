@@ -30,7 +30,7 @@ TEST(KinsolSolver, SolvesSmallNonlinearSystem) {
       KinsolSolver solver(2, circle_exp, opt);
       Eigen::VectorXd u = Eigen::Vector2d(-2.0, 1.0);
       const Summary s = solver.solve(u);
-      EXPECT_EQ(s.termination, "ok") << s.message;
+      EXPECT_EQ(s.termination, Termination::kOk) << s.message;
       EXPECT_LE(s.residual_norm, 1e-10);
       Eigen::VectorXd F(2);
       circle_exp(u, F);
@@ -48,8 +48,8 @@ TEST(KinsolSolver, ModifiedNewtonReusesTheJacobian) {
   modified.max_setup_calls = 10;
   KinsolSolver a(2, circle_exp, full), b(2, circle_exp, modified);
   Eigen::VectorXd ua = Eigen::Vector2d(-2.0, 1.0), ub = ua;
-  EXPECT_EQ(a.solve(ua).termination, "ok");
-  EXPECT_EQ(b.solve(ub).termination, "ok");
+  EXPECT_EQ(a.solve(ua).termination, Termination::kOk);
+  EXPECT_EQ(b.solve(ub).termination, Termination::kOk);
   EXPECT_NEAR((ua - ub).cwiseAbs().maxCoeff(), 0.0, 1e-9);
   EXPECT_LT(b.jacobian_evaluations(), a.jacobian_evaluations());
 }
@@ -61,7 +61,7 @@ TEST(KinsolSolver, UserJacobianAndDeterministicRepeat) {
     return 0;
   });
   Eigen::VectorXd u1 = Eigen::Vector2d(-2.0, 1.0);
-  EXPECT_EQ(solver.solve(u1).termination, "ok");
+  EXPECT_EQ(solver.solve(u1).termination, Termination::kOk);
   Eigen::VectorXd other = Eigen::Vector2d(1.0, -1.5);  // converges to the other root
   solver.solve(other);
   Eigen::VectorXd u2 = Eigen::Vector2d(-2.0, 1.0);
@@ -87,7 +87,7 @@ TEST(KinsolSolver, ScaledUnknowns) {
       },
       opt);
   Eigen::VectorXd u = Eigen::Vector2d(-2.0 * s, 1.0 * s);
-  EXPECT_EQ(solver.solve(u).termination, "ok");
+  EXPECT_EQ(solver.solve(u).termination, Termination::kOk);
   EXPECT_NEAR(u[0] / s, -1.8162640688, 1e-8);
 }
 
@@ -96,14 +96,14 @@ TEST(KinsolSolver, ReportsFailuresWithoutThrowing) {
   opt.max_iterations = 2;
   KinsolSolver slow(2, circle_exp, opt);
   Eigen::VectorXd u = Eigen::Vector2d(-20.0, 10.0);
-  EXPECT_EQ(slow.solve(u).termination, "max_iterations");
+  EXPECT_EQ(slow.solve(u).termination, Termination::kMaxIterations);
 
   KinsolSolver failing(2, [](const Eigen::VectorXd&, Eigen::VectorXd&) -> int {
     throw std::runtime_error("residual blew up");
   });
   u = Eigen::Vector2d(1.0, 1.0);
   const Summary s = failing.solve(u);
-  EXPECT_EQ(s.termination, "solver_error");
+  EXPECT_EQ(s.termination, Termination::kSolverError);
   EXPECT_NE(s.message.find("residual blew up"), std::string::npos) << s.message;
 
   // x^2 + 1 = 0 has no root: Newton stalls, reported as an error, not as "ok".
@@ -112,7 +112,7 @@ TEST(KinsolSolver, ReportsFailuresWithoutThrowing) {
     return 0;
   });
   Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 0.5);
-  EXPECT_NE(none.solve(x).termination, "ok");
+  EXPECT_NE(none.solve(x).termination, Termination::kOk);
 }
 
 // Central differences of a linear f are exact up to roundoff (steps eps * scale = 1e-8 here):

@@ -37,7 +37,7 @@ TEST(PeriodicResponse, ForcedLinearOscillatorMatchesClosedForm) {
   opt.transient_periods = 0;  // start far from the orbit: Newton alone must get there
   const PeriodicOrbit sol = solve_periodic_orbit(ps, Eigen::Vector2d(3.0, -2.0), kNone, opt);
   ASSERT_TRUE(sol.converged) << sol.summary.message;
-  EXPECT_EQ(sol.summary.termination, "ok");
+  EXPECT_EQ(sol.summary.termination, Termination::kOk);
   EXPECT_LE(sol.periodicity_defect, opt.tolerance);
   const Eigen::Vector2d exact = sys.periodic_solution(0.0);
   EXPECT_NEAR(sol.x0[0], exact[0], 1e-9);
@@ -110,7 +110,7 @@ TEST(PeriodicResponse, ReportsNonConvergence) {
   opt.tolerance = 1e-15;  // unattainable at rtol 1e-10
   const PeriodicOrbit sol = solve_periodic_orbit(ps, Eigen::Vector2d(1.0, 0.0), kNone, opt);
   EXPECT_FALSE(sol.converged);
-  EXPECT_NE(sol.summary.termination, "ok");
+  EXPECT_NE(sol.summary.termination, Termination::kOk);
 }
 
 TEST(Harmonics, ExactForTrigonometricPolynomials) {

@@ -109,7 +109,7 @@ TEST(PeriodicSolver, ForcedOscillatorExactByAllMethods) {
     const PeriodicOrbit o = solve_periodic_orbit(sys, guess, none, balance_options(ls));
     ASSERT_TRUE(o.converged) << o.summary.message;
     EXPECT_EQ(o.method, "harmonic_balance");
-    EXPECT_EQ(o.summary.termination, "ok");
+    EXPECT_EQ(o.summary.termination, Termination::kOk);
     EXPECT_EQ(o.harmonics, 16);  // adaptive: truncation ~0 at H = 16
     const int M = static_cast<int>(o.fine.size());
     EXPECT_EQ(M, o.oversampling * (2 * o.harmonics + 1));
@@ -285,7 +285,7 @@ TEST(PeriodicSolver, BudgetEndsTheSolve) {
     o.budget.max_rhs = 3;             // below one Jacobian of any method
     const PeriodicOrbit r = solve_periodic_orbit(sys, Eigen::Vector2d::Zero(), p0, o);
     EXPECT_FALSE(r.converged) << method;
-    EXPECT_EQ(r.summary.termination, "budget") << method << ": " << r.summary.message;
+    EXPECT_EQ(r.summary.termination, Termination::kBudget) << method << ": " << r.summary.message;
   }
 }
 
