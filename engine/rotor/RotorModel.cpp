@@ -43,17 +43,11 @@ RotorModel::RotorModel(const RotorConfig& config)
       blade_(structure::RigidBlade(config.blade)),
       section_(make_section(config)),
       inflow_(make_inflow(config)),
-      momentum_(momentum_params(config), config.advance_ratio, config.shaft_angle) {
-  // Lifting span from max(cutout, hinge) to B; drag-only span from B to the tip.
-  const double r0 = std::max(config_.root_cutout, config_.blade.hinge_offset);
-  const GaussRule lift = gauss_legendre(config_.aero.stations, r0, config_.tip_loss);
-  for (int i = 0; i < config_.aero.stations; ++i)
-    stations_.push_back({lift.nodes[i], lift.weights[i], true});
-  if (config_.tip_loss < 1.0) {
-    const int n = std::max(2, config_.aero.stations / 4);
-    const GaussRule drag = gauss_legendre(n, config_.tip_loss, 1.0);
-    for (int i = 0; i < n; ++i) stations_.push_back({drag.nodes[i], drag.weights[i], false});
-  }
+      momentum_(momentum_params(config), config.advance_ratio, config.shaft_angle),
+      // Lifting span from max(cutout, hinge) to B; drag-only span from B to the tip.
+      span_(config.aero.stations, std::max(config.root_cutout, config.blade.hinge_offset),
+            config.tip_loss) {
+  stations_ = span_.fixed_points();
 
   const int S = config_.simulated_blades;
   if (S != 1 && S != config_.blades)
@@ -63,6 +57,7 @@ RotorModel::RotorModel(const RotorConfig& config)
   layout_.stations = static_cast<int>(stations_.size());
   layout_.aero = config_.aerodynamics ? aero::states_per_station(section_) : 0;
   layout_.inflow = config_.aerodynamics ? inflow::inflow_states(inflow_) : 0;
+  moving_stations_ = config_.aerodynamics && layout_.aero == 0 && config_.advance_ratio != 0.0;
   if (layout_.inflow > 0 && S != config_.blades && config_.advance_ratio != 0.0)
     throw std::invalid_argument(
         "an inflow model with states in forward flight needs every blade simulated");
@@ -111,8 +106,9 @@ double RotorModel::period(const RotorInputs& in) const {
 
 RotorWorkspace RotorModel::workspace() const {
   RotorWorkspace ws;
-  ws.loads.resize(stations_.size());
-  ws.kin.resize(stations_.size());
+  ws.loads.resize(span_.max_points());
+  ws.kin.resize(span_.max_points());
+  ws.span.reserve(span_.max_points());
   ws.blades.resize(layout_.blades);
   ws.blades_p.resize(layout_.blades);
   ws.blades_m.resize(layout_.blades);
@@ -149,6 +145,26 @@ structure::PitchInput RotorModel::pitch_input(const RotorInputs& in, double psi_
   return pitch_at(config_, in, psi_m, std::cos(psi_m), std::sin(psi_m));
 }
 
+template <class Blade, class Inflow>
+double RotorModel::reverse_flow_radius(const Blade& blade, const Inflow& inf,
+                                       const structure::BladePose& pose, double psi_m,
+                                       const RotorInputs& in, const Eigen::VectorXd& x) const {
+  const double mu = config_.advance_ratio, spsi = std::sin(psi_m), cpsi = std::cos(psi_m);
+  const double r0 = span_.root(), b = span_.lifting_tip();
+  // No boundary near the span when U_T in the hub plane, r + mu sin psi, exceeds 0.1 at the
+  // root (the blade's motion changes U_T there by far less).
+  if (r0 + mu * spsi > 0.1) return r0;
+  structure::PointKinematics pk;
+  const double* inflow_states = x.data() + layout_.inflow_offset();
+  auto ut = [&](double r) {
+    blade.point(r, 0.0, pose, pk);
+    const Eigen::Vector3d air(mu * cpsi, -mu * spsi,
+                              -inf.lambda(r, psi_m, in.lambda_i, inflow_states));
+    return tangential_velocity(pk, air, config_.aero.small_angle);
+  };
+  return reverse_flow_boundary(ut, r0, b);
+}
+
 template <class Blade, class Section, class Inflow>
 int RotorModel::blade_pass(const Blade& blade, const Section& sec, const Inflow& inf, double psi,
                            int m, const Eigen::VectorXd& x, const RotorInputs& in,
@@ -171,8 +187,11 @@ int RotorModel::blade_pass(const Blade& blade, const Section& sec, const Inflow&
     const double* inflow_states = x.data() + layout_.inflow_offset();
     const bool forcing = layout_.inflow > 0;
     Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < stations_.size(); ++k) {
-      const Station& st = stations_[k];
+    if (moving_stations_)
+      span_.points(reverse_flow_radius(blade, inf, pose, psi_m, in, x), ws.span);
+    const std::vector<Station>& stations = moving_stations_ ? ws.span : stations_;
+    for (std::size_t k = 0; k < stations.size(); ++k) {
+      const Station& st = stations[k];
       blade.point(st.r, 0.0, pose, pk);
       const Eigen::Vector3d air(mu * cpsi, -mu * spsi,
                                 -inf.lambda(st.r, psi_m, in.lambda_i, inflow_states));
@@ -352,7 +371,8 @@ BladeLoads RotorModel::blade_loads(double psi, const Eigen::VectorXd& x, const R
         Eigen::Vector3d fi, mi;
         blade.inertial_resultant(blade.pose(ang), qdd, fi, mi);
         if (config_.aerodynamics) {
-          for (std::size_t k = 0; k < stations_.size(); ++k) {
+          const std::vector<Station>& stations = moving_stations_ ? ws.span : stations_;
+          for (std::size_t k = 0; k < stations.size(); ++k) {
             const auto& L = ws.loads[k];
             const auto& pk = ws.kin[k];
             Eigen::Vector3d force = L.force;
@@ -364,8 +384,8 @@ BladeLoads RotorModel::blade_loads(double psi, const Eigen::VectorXd& x, const R
               moment -= L.am_mass * (L.am_offset * an + L.am_inertia * dq);
             }
             const Eigen::Vector3d span_axis = pk.frame.col(0);
-            out.aero_force += stations_[k].weight * force;
-            out.aero_moment += stations_[k].weight * (pk.p.cross(force) + moment * span_axis);
+            out.aero_force += stations[k].weight * force;
+            out.aero_moment += stations[k].weight * (pk.p.cross(force) + moment * span_axis);
           }
         }
         out.inertial_force = fi;

@@ -93,10 +93,13 @@ class RotorModel {
   double coefficient_factor() const;
 
  private:
-  struct Station {
-    double r, weight;
-    bool lifting;
-  };
+  using Station = SpanPoint;
+  /// Where U_T changes sign along the lifting span of blade pose `pose` (SpanQuadrature.hpp),
+  /// or the span's root when it does not.
+  template <class Blade, class Inflow>
+  double reverse_flow_radius(const Blade& blade, const Inflow& inf,
+                             const structure::BladePose& pose, double psi_m, const RotorInputs& in,
+                             const Eigen::VectorXd& x) const;
   template <class Blade, class Section, class Inflow>
   int blade_pass(const Blade& blade, const Section& sec, const Inflow& inf, double psi, int m,
                  const Eigen::VectorXd& x, const RotorInputs& in, Eigen::VectorXd& xdot,
@@ -114,7 +117,11 @@ class RotorModel {
   aero::SectionModel section_;
   inflow::InflowModel inflow_;
   inflow::AlgebraicInflow momentum_;
-  std::vector<Station> stations_;
+  std::vector<Station> stations_;  ///< fixed stations (section states live there)
+  SpanQuadrature span_;
+  /// Stations split at the reverse-flow boundary in each blade pass (SpanQuadrature.hpp):
+  /// forward flight with a section model without states.
+  bool moving_stations_ = false;
   StateLayout layout_;
   std::vector<StateInfo> states_;
 };

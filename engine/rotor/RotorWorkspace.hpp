@@ -8,6 +8,7 @@
 
 #include "engine/aero/SectionLoads.hpp"
 #include "engine/inflow/InflowForcing.hpp"
+#include "engine/rotor/SpanQuadrature.hpp"
 #include "engine/structure/BladeKinematics.hpp"
 
 namespace rotorsweep::rotor {
@@ -26,6 +27,7 @@ struct RotorWorkspace {
   std::vector<BladeContribution> blades;        ///< per simulated blade
   Eigen::VectorXd f0, fp, fm, xp, xm;           ///< structured-Jacobian scratch (n)
   std::vector<BladeContribution> blades_p, blades_m;
+  std::vector<SpanPoint> span;  ///< stations of the last blade pass (moving stations)
 };
 
 }  // namespace rotorsweep::rotor
