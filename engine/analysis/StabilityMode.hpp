@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <complex>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -19,6 +20,8 @@ struct StabilityMode {
   double sigma = 0.0;               ///< real part of s, 1/rev (< 0: stable)
   double frequency_per_rev = 0.0;   ///< imaginary part of s, /rev, ambiguity resolved (>= 0)
   double damping_ratio = 0.0;       ///< -sigma / sqrt(sigma^2 + omega^2) (0 when s = 0)
+  /// Estimated bound on the error of sigma, 1/rev (FloquetAccuracy.hpp); NaN: not estimated
+  double sigma_error = std::numeric_limits<double>::quiet_NaN();
   /// Participation factors |w_i v_i| (left times right eigenvector) summed by family
   /// (StateInfo::dof), shares summing to 1; independent of how the states are scaled
   std::map<std::string, double> participation;

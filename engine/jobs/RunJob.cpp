@@ -8,9 +8,11 @@
 
 #include "engine/analysis/ConstantCoefficient.hpp"
 #include "engine/analysis/Floquet.hpp"
+#include "engine/analysis/FloquetAccuracy.hpp"
 #include "engine/analysis/Harmonics.hpp"
 #include "engine/analysis/PeriodicSolver.hpp"
 #include "engine/analysis/SampledMonodromy.hpp"
+#include "engine/analysis/TrigInterpolant.hpp"
 #include "engine/core/KinsolSolver.hpp"
 #include "engine/core/SpecError.hpp"
 #include "engine/core/Units.hpp"
@@ -56,6 +58,7 @@ json modes_json(const FloquetResult& r) {
                      {"sigma", m.sigma},
                      {"frequency_per_rev", m.frequency_per_rev},
                      {"damping_ratio", m.damping_ratio},
+                     {"sigma_error", std::isfinite(m.sigma_error) ? json(m.sigma_error) : json()},
                      {"multiplier_re", m.multiplier.real()},
                      {"multiplier_im", m.multiplier.imag()},
                      {"participation", part}});
@@ -250,11 +253,15 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
       // trigonometric interpolant (no further integration of the model).
       rotor::TrimSystem at_trim(shared_model, problem, trim.inputs);
       const Eigen::VectorXd p = rotor::pack_parameters(at_trim.unknowns(), trim.inputs);
-      const auto A = orbit_jacobians(at_trim, p, trim.balance_states, s.numerics.fd_eps);
-      const SampledMonodromy mono = sampled_monodromy_magnus_adaptive(A, s.numerics.rtol);
-      r = floquet_from_monodromy(mono.matrix, mono.mean, model.states(), units::kTwoPi);
+      // With a sigma error estimate per mode; more samples where it misses the target.
+      const int M = static_cast<int>(trim.balance_states.size());
+      const JacobianSampler sample = [&](int points) {
+        return orbit_jacobians(
+            at_trim, p, points == M ? trim.balance_states : resample(trim.balance_states, points),
+            s.numerics.fd_eps);
+      };
+      r = refined_sampled_floquet(sample, M, model.states(), s.numerics.rtol);
       r.summary.rhs_evaluations = at_trim.rhs_count();
-      r.summary.message += "; " + mono.summary.message;
     } else {
       FloquetOptions fo;
       fo.integ = integrator_options(s.numerics);

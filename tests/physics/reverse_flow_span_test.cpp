@@ -101,7 +101,8 @@ TEST(ReverseFlowFlap, ReferenceIsConverged) {
 // Jacobians are interpolated trigonometrically in azimuth, and the coefficients have a jump
 // of the third derivative at psi = pi and 2 pi (the r*^3 and r*^4 terms), whose harmonics decay
 // as n^-4: measured 4.0e-9 (mu 0.5) and 2.4e-8 (mu 0.8), hence 1e-7, 1600 times below the
-// defect (1.6e-4) and 4 times above the larger measurement.
+// defect (1.6e-4) and 4 times above the larger measurement. The error estimate the engine
+// reports with each mode must cover the actual error too.
 TEST(ReverseFlowFlap, DefaultStationsResolveTheReverseFlowBoundary) {
   const double gamma = 12.0, p = 1.0;
   for (double mu : {0.5, 0.8}) {
@@ -112,6 +113,11 @@ TEST(ReverseFlowFlap, DefaultStationsResolveTheReverseFlowBoundary) {
     const auto eng = engine_sigmas(r);
     ASSERT_EQ(eng.size(), 2u) << r.at("damping").dump();
     for (int i = 0; i < 2; ++i) EXPECT_NEAR(eng[i], ref[i], 1e-7) << "mu=" << mu;
+    for (const auto& m : r.at("damping").at("modes")) {
+      const double s = m.at("sigma").get<double>();
+      const double nearest = std::abs(s - ref[0]) < std::abs(s - ref[1]) ? ref[0] : ref[1];
+      EXPECT_GE(m.at("sigma_error").get<double>(), std::abs(s - nearest)) << "mu=" << mu;
+    }
   }
 }
 
