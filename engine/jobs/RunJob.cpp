@@ -77,7 +77,7 @@ json trim_json(const JobSpec& s, const rotor::TrimSolution& t) {
        {{"theta0", to_deg(t.inputs.theta0)},
         {"theta1c", to_deg(t.inputs.theta1c)},
         {"theta1s", to_deg(t.inputs.theta1s)}}},
-      {"shaft_deg", {{"alpha_s", to_deg(s.condition.shaft_angle)}, {"phi_s", 0.0}}},
+      {"shaft_deg", {{"alpha_s", to_deg(s.condition.shaft_angle)}, {"phi_s", nullptr}}},
       {"CT", p.CT},
       {"CT_sigma", p.CT / s.rotor.solidity},
       {"CP", p.CQ},

@@ -1,6 +1,6 @@
 /// Checks of the result contract (schemas/result.schema.json, docs/jobs-and-results.md), no
 /// physics reference: the termination enum (engine/core/Termination.hpp) and
-/// summary.termination agree.
+/// summary.termination agree, and trim.shaft_deg reports only what the trim computed.
 
 #include <gtest/gtest.h>
 
@@ -52,6 +52,20 @@ TEST(Termination, IterationCapIsReportedAsMaxIterations) {
   EXPECT_EQ(r.at("status"), "failed");
   const std::string t = r.at("summary").at("termination").get<std::string>();
   EXPECT_EQ(termination_from_string(t), Termination::kMaxIterations) << r.at("summary").dump();
+}
+
+// No trim type solves for the shaft roll and no input sets it: phi_s is null (it was a
+// hard-coded 0 that read as a trim result), alpha_s is the job's shaft angle, and the result
+// is valid against the result schema.
+TEST(ResultContract, ShaftRollIsNullAndShaftAngleIsTheInput) {
+  auto spec = load_example("soft_inplane_mu03.job.json");
+  spec["analysis"] = "trim";
+  spec["condition"]["shaft_angle_deg"] = -4.0;
+  const auto r = run_ok(spec);
+  const auto& shaft = r.at("trim").at("shaft_deg");
+  EXPECT_TRUE(shaft.at("phi_s").is_null()) << shaft.dump();
+  EXPECT_DOUBLE_EQ(shaft.at("alpha_s").get<double>(), -4.0);
+  EXPECT_NO_THROW(jobs::validate_against_schema(r, jobs::SchemaKind::kResult));
 }
 
 }  // namespace
