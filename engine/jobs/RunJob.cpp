@@ -8,9 +8,11 @@
 
 #include "engine/analysis/ConstantCoefficient.hpp"
 #include "engine/analysis/Floquet.hpp"
+#include "engine/analysis/FloquetAccuracy.hpp"
 #include "engine/analysis/Harmonics.hpp"
 #include "engine/analysis/PeriodicSolver.hpp"
 #include "engine/analysis/SampledMonodromy.hpp"
+#include "engine/analysis/TrigInterpolant.hpp"
 #include "engine/core/Budget.hpp"
 #include "engine/core/KinsolSolver.hpp"
 #include "engine/core/SpecError.hpp"
@@ -57,6 +59,7 @@ json modes_json(const FloquetResult& r) {
                      {"sigma", m.sigma},
                      {"frequency_per_rev", m.frequency_per_rev},
                      {"damping_ratio", m.damping_ratio},
+                     {"sigma_error", std::isfinite(m.sigma_error) ? json(m.sigma_error) : json()},
                      {"multiplier_re", m.multiplier.real()},
                      {"multiplier_im", m.multiplier.imag()},
                      {"participation", part}});
@@ -75,7 +78,7 @@ json trim_json(const JobSpec& s, const rotor::TrimSolution& t) {
        {{"theta0", to_deg(t.inputs.theta0)},
         {"theta1c", to_deg(t.inputs.theta1c)},
         {"theta1s", to_deg(t.inputs.theta1s)}}},
-      {"shaft_deg", {{"alpha_s", to_deg(s.condition.shaft_angle)}, {"phi_s", 0.0}}},
+      {"shaft_deg", {{"alpha_s", to_deg(s.condition.shaft_angle)}, {"phi_s", nullptr}}},
       {"CT", p.CT},
       {"CT_sigma", p.CT / s.rotor.solidity},
       {"CP", p.CQ},
@@ -230,9 +233,9 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, const Budget& budget,
   summary = trim.summary;
   out["trim"] = trim_json(s, trim);
   if (!trim.converged) {
-    throw PhysicsError("trim did not converge: " + trim.summary.termination + " (" +
-                       trim.summary.message + "), residual " +
-                       std::to_string(trim.summary.residual_norm));
+    throw PhysicsError(
+        "trim did not converge: " + std::string(to_string(trim.summary.termination)) + " (" +
+        trim.summary.message + "), residual " + std::to_string(trim.summary.residual_norm));
   }
   if (s.analysis == Analysis::kResponse) out["response"] = response_json(s, trim, model);
 
@@ -253,11 +256,15 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, const Budget& budget,
       // trigonometric interpolant (no further integration of the model).
       rotor::TrimSystem at_trim(shared_model, problem, trim.inputs);
       const Eigen::VectorXd p = rotor::pack_parameters(at_trim.unknowns(), trim.inputs);
-      const auto A = orbit_jacobians(at_trim, p, trim.balance_states, s.numerics.fd_eps);
-      const SampledMonodromy mono = sampled_monodromy_magnus_adaptive(A, s.numerics.rtol);
-      r = floquet_from_monodromy(mono.matrix, mono.mean, model.states(), units::kTwoPi);
+      // With a sigma error estimate per mode; more samples where it misses the target.
+      const int M = static_cast<int>(trim.balance_states.size());
+      const JacobianSampler sample = [&](int points) {
+        return orbit_jacobians(
+            at_trim, p, points == M ? trim.balance_states : resample(trim.balance_states, points),
+            s.numerics.fd_eps);
+      };
+      r = refined_sampled_floquet(sample, M, model.states(), s.numerics.rtol);
       r.summary.rhs_evaluations = at_trim.rhs_count();
-      r.summary.message += "; " + mono.summary.message;
     } else {
       FloquetOptions fo;
       fo.integ = integrator_options(s.numerics);
@@ -326,7 +333,7 @@ nlohmann::json run_job(const nlohmann::json& spec, const RunOptions& options) {
   } catch (const std::exception& e) {
     result["status"] = "failed";
     result["error"] = e.what();
-    if (summary.termination == "ok") summary.termination = "failed";
+    if (summary.termination == Termination::kOk) summary.termination = Termination::kFailed;
     if (summary.message.empty()) summary.message = e.what();
   }
   summary.warnings.insert(summary.warnings.begin(), s.warnings.begin(), s.warnings.end());

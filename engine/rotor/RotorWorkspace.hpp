@@ -8,6 +8,7 @@
 
 #include "engine/aero/SectionLoads.hpp"
 #include "engine/inflow/InflowForcing.hpp"
+#include "engine/rotor/SpanQuadrature.hpp"
 #include "engine/structure/BladeKinematics.hpp"
 
 namespace rotorsweep::rotor {
@@ -29,6 +30,7 @@ struct RotorWorkspace {
   /// Discrete mode of every station of every simulated blade (m K + k; 0 for smooth section
   /// models): the switching state of the trajectory this workspace's owner integrates.
   std::vector<int> modes;
+  std::vector<SpanPoint> span;  ///< stations of the last blade pass (moving stations)
 };
 
 }  // namespace rotorsweep::rotor
