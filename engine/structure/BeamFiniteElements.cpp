@@ -1,0 +1,333 @@
+#include "engine/structure/BeamFiniteElements.hpp"
+
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "engine/core/GaussLegendre.hpp"
+#include "engine/core/SpecError.hpp"
+
+namespace rotorsweep::structure {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+constexpr int kElementDofs = 15;
+constexpr int kNodeDofs = 6;      // u, v, v', w, w', phi
+constexpr int kInteriorDofs = 3;  // u(1/3), u(2/3), phi(1/2)
+// Integrands are polynomials of degree <= 8 in the element coordinate for linearly varying
+// properties without twist (mass terms of the cubic Hermite and Lagrange shapes): 5 points
+// are exact; 6 integrate the pretwist's trigonometric factors to roundoff for usual twists.
+constexpr int kGaussPoints = 6;
+
+/// Rows of the section quantities in SectionMap.
+enum Row { U, V, W, Vp, Wp, PHI, Up, Vpp, Wpp, PHIp, kRows };
+using SectionMap = Eigen::Matrix<double, kRows, kElementDofs>;
+using LocalMat = Eigen::Matrix<double, kElementDofs, kElementDofs>;
+
+/// Lagrange basis on equally spaced nodes of [0, 1] (n nodes) and its derivative at xi.
+void lagrange(int n, double xi, double* N, double* dN) {
+  for (int i = 0; i < n; ++i) {
+    const double xi_i = double(i) / (n - 1);
+    double val = 1.0, der = 0.0;
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const double xj = double(j) / (n - 1), den = xi_i - xj;
+      double prod = 1.0 / den;
+      for (int k = 0; k < n; ++k)
+        if (k != i && k != j) prod *= (xi - double(k) / (n - 1)) / (xi_i - double(k) / (n - 1));
+      der += prod;
+      val *= (xi - xj) / den;
+    }
+    N[i] = val;
+    dN[i] = der;
+  }
+}
+
+/// Section quantities of the element of length h at xi in terms of its 15 local dofs
+/// [u0 u1/3 u2/3 u1 | v0 v0' v1 v1' | w0 w0' w1 w1' | phi0 phi1/2 phi1].
+SectionMap section_map(double xi, double h) {
+  SectionMap S = SectionMap::Zero();
+  double N[4], dN[4];
+  lagrange(4, xi, N, dN);
+  for (int i = 0; i < 4; ++i) {
+    S(U, i) = N[i];
+    S(Up, i) = dN[i] / h;
+  }
+  const double x2 = xi * xi, x3 = x2 * xi;
+  const double H[4] = {1 - 3 * x2 + 2 * x3, h * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, h * (x3 - x2)};
+  const double dH[4] = {(-6 * xi + 6 * x2) / h, 1 - 4 * xi + 3 * x2, (6 * xi - 6 * x2) / h,
+                        3 * x2 - 2 * xi};
+  const double ddH[4] = {(-6 + 12 * xi) / (h * h), (-4 + 6 * xi) / h, (6 - 12 * xi) / (h * h),
+                         (6 * xi - 2) / h};
+  for (int i = 0; i < 4; ++i) {
+    S(V, 4 + i) = H[i];
+    S(Vp, 4 + i) = dH[i];
+    S(Vpp, 4 + i) = ddH[i];
+    S(W, 8 + i) = H[i];
+    S(Wp, 8 + i) = dH[i];
+    S(Wpp, 8 + i) = ddH[i];
+  }
+  lagrange(3, xi, N, dN);
+  for (int i = 0; i < 3; ++i) {
+    S(PHI, 12 + i) = N[i];
+    S(PHIp, 12 + i) = dN[i] / h;
+  }
+  return S;
+}
+
+/// Global indices of element e's local dofs (nodes first, then each element's interior).
+std::array<int, kElementDofs> local_to_global(int e, int elements) {
+  const int a = kNodeDofs * e, b = kNodeDofs * (e + 1);
+  const int in = kNodeDofs * (elements + 1) + kInteriorDofs * e;
+  return {a + 0, in + 0, in + 1, b + 0, a + 1, a + 2,  b + 1, b + 2,
+          a + 3, a + 4,  b + 3,  b + 4, a + 5, in + 2, b + 5};
+}
+
+/// Mass points of a section: four of m/4 at (e_g +- d2, 0) and (e_g, +-d1) in the section's
+/// (chord, normal) coordinates, which give its mass, first moment m e_g and second moments
+/// m km2^2 (chordwise) and m km1^2 (flapwise) about the elastic axis exactly.
+struct SectionPoint {
+  double eta, zeta, m;
+};
+std::array<SectionPoint, 4> section_points(const BeamSection& s) {
+  const double d2 = std::sqrt(std::max(0.0, 2.0 * (s.km2 * s.km2 - s.cg_offset * s.cg_offset)));
+  const double d1 = std::sqrt(2.0) * s.km1;
+  const double q = 0.25 * s.mass;
+  return {SectionPoint{s.cg_offset + d2, 0.0, q}, SectionPoint{s.cg_offset - d2, 0.0, q},
+          SectionPoint{s.cg_offset, d1, q}, SectionPoint{s.cg_offset, -d1, q}};
+}
+
+Mat3 rot_y(double t) {
+  const double c = std::cos(t), s = std::sin(t);
+  Mat3 m;
+  m << c, 0, s, 0, 1, 0, -s, 0, c;
+  return m;
+}
+
+const Vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
+
+/// The generators of the section rotations in their sequence: flap slope w' (Ry(-w')), lag
+/// slope v' (Rz(v')), twist phi (Rx(phi)).
+Vec3 generator(int a, const Vec3& v) {
+  return a == 0 ? Vec3(-kY.cross(v)) : a == 1 ? Vec3(kZ.cross(v)) : Vec3(kX.cross(v));
+}
+
+void check_positive(double v, const char* field) {
+  if (!(v > 0.0)) throw SpecError(std::string("/rotor/blade/") + field, "must be > 0");
+}
+
+}  // namespace
+
+const char* field_name(BeamField f) {
+  switch (f) {
+    case BeamField::axial:
+      return "axial";
+    case BeamField::lag:
+      return "lag";
+    case BeamField::flap:
+      return "flap";
+    case BeamField::torsion:
+      return "torsion";
+  }
+  return "";
+}
+
+BeamFiniteElements::BeamFiniteElements(const BeamParams& params) : params_(params) {
+  const auto& p = params_;
+  if (p.elements < 1) throw SpecError("/rotor/blade/elements", "must be at least 1");
+  if (!(p.root >= 0.0 && p.root < 1.0))
+    throw SpecError("/rotor/blade/hinge_offset", "must be in [0, 1)");
+  const auto& pr = p.properties;
+  if (pr.r.size() != pr.sections.size() || pr.r.empty())
+    throw SpecError("/rotor/blade/stiffness/r", "needs one radius per section");
+  for (size_t i = 0; i < pr.sections.size(); ++i) {
+    const BeamSection& s = pr.sections[i];
+    check_positive(s.EI_flap, "stiffness/EI_flap");
+    check_positive(s.EI_lag, "stiffness/EI_lag");
+    check_positive(s.GJ, "stiffness/GJ");
+    check_positive(s.EA, "stiffness/EA");
+    check_positive(s.mass, "inertia/mass");
+    check_positive(s.km2, "inertia/km2");
+    if (s.km1 < 0.0) throw SpecError("/rotor/blade/inertia/km1", "must be >= 0");
+    if (s.kA < 0.0) throw SpecError("/rotor/blade/inertia/kA", "must be >= 0");
+    if (std::abs(s.cg_offset) > s.km2)
+      throw SpecError("/rotor/blade/inertia/cg_offset",
+                      "must not exceed km2 (the chordwise radius of gyration about the axis)");
+    if (i > 0 && !(pr.r[i] > pr.r[i - 1]))
+      throw SpecError("/rotor/blade/stiffness/r", "must be increasing");
+  }
+  const int E = p.elements;
+  total_ = kNodeDofs * (E + 1) + kInteriorDofs * E;
+  field_.assign(total_, BeamField::axial);
+  for (int e = 0; e < E; ++e) {
+    const auto g = local_to_global(e, E);
+    for (int i = 0; i < kElementDofs; ++i)
+      field_[g[i]] = i < 4    ? BeamField::axial
+                     : i < 8  ? BeamField::lag
+                     : i < 12 ? BeamField::flap
+                              : BeamField::torsion;
+  }
+  // Root conditions at node 0: u held; cantilever holds v, v', w, w'; a hinge frees the
+  // slope; the twist is held unless the control system has a finite stiffness.
+  const bool hinged = p.root_type == BeamRoot::hinged;
+  const bool held[kNodeDofs] = {true,
+                                true,
+                                !(hinged && p.lag_hinge),
+                                true,
+                                !(hinged && p.flap_hinge),
+                                !std::isfinite(p.control_stiffness)};
+  const BeamFields& on = p.fields;
+  auto active = [&on](BeamField f) {
+    return f == BeamField::axial  ? on.axial
+           : f == BeamField::lag  ? on.lag
+           : f == BeamField::flap ? on.flap
+                                  : on.torsion;
+  };
+  for (int i = 0; i < total_; ++i)
+    if ((i >= kNodeDofs || !held[i]) && active(field_[i])) free_.push_back(i);
+  if (free_.empty()) throw SpecError("/rotor/blade", "the beam has no free degree of freedom");
+  assemble();
+}
+
+double BeamFiniteElements::centrifugal_density(double x) const {
+  const auto& p = params_;
+  const Mat3 Pc = rot_y(-p.precone);
+  const BeamSection s = p.properties.at(x);
+  const double th = p.pitch + p.twist * x, c = std::cos(th), sn = std::sin(th);
+  double sum = 0.0;
+  for (const auto& pt : section_points(s)) {
+    const Vec3 rho(x - p.root, pt.eta * c - pt.zeta * sn, pt.eta * sn + pt.zeta * c);
+    sum += pt.m * (p.root + (Pc * rho).x());
+  }
+  return p.rotation_speed * p.rotation_speed * Pc(0, 0) * sum;
+}
+
+double BeamFiniteElements::integrated_density(double a, double b) const {
+  if (!(b > a)) return 0.0;
+  const GaussRule g = gauss_legendre(8, a, b);
+  double T = 0.0;
+  for (size_t i = 0; i < g.nodes.size(); ++i) T += g.weights[i] * centrifugal_density(g.nodes[i]);
+  return T;
+}
+
+double BeamFiniteElements::tension(double r) const {
+  const auto& p = params_;
+  const double h = (1.0 - p.root) / p.elements;
+  const int e = std::min(p.elements - 1, std::max(0, int((r - p.root) / h)));
+  return tension_at_node_[e + 1] + integrated_density(r, p.root + (e + 1) * h);
+}
+
+void BeamFiniteElements::assemble() {
+  const auto& p = params_;
+  const int E = p.elements;
+  const double L = 1.0 - p.root, h = L / E;
+  const double Om = p.rotation_speed;
+  // Tension at the nodes, from the tip inward.
+  tension_at_node_.assign(E + 1, 0.0);
+  for (int e = E - 1; e >= 0; --e)
+    tension_at_node_[e] =
+        tension_at_node_[e + 1] + integrated_density(p.root + e * h, p.root + (e + 1) * h);
+
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(total_, total_);
+  Eigen::MatrixXd G = M, K = M;
+  const Mat3 Pc = rot_y(-p.precone);
+  const GaussRule rule = gauss_legendre(kGaussPoints, 0.0, 1.0);
+  for (int e = 0; e < E; ++e) {
+    LocalMat Me = LocalMat::Zero(), Ge = Me, Ke = Me;
+    for (int gp = 0; gp < kGaussPoints; ++gp) {
+      const double xi = rule.nodes[gp], w = rule.weights[gp] * h;
+      const double s_axis = (e + xi) * h, x = p.root + s_axis;
+      const SectionMap S = section_map(xi, h);
+      const BeamSection sec = p.properties.at(x);
+      const double th = p.pitch + p.twist * x, c = std::cos(th), sn = std::sin(th);
+      const double T = tension(x);
+      // Elastic strain energy in the principal axes of the pitched section, the tension
+      // center offset's extension-lag coupling, and the tension's bending and trapeze terms.
+      const Eigen::Matrix<double, 1, kElementDofs> kf = c * S.row(Wpp) - sn * S.row(Vpp);
+      const Eigen::Matrix<double, 1, kElementDofs> kl = c * S.row(Vpp) + sn * S.row(Wpp);
+      Ke.noalias() +=
+          w *
+          (sec.EA * S.row(Up).transpose() * S.row(Up) + sec.EI_flap * kf.transpose() * kf +
+           sec.EI_lag * kl.transpose() * kl +
+           (sec.GJ + T * sec.kA * sec.kA) * S.row(PHIp).transpose() * S.row(PHIp) -
+           sec.EA * sec.tension_offset * (S.row(Up).transpose() * kl + kl.transpose() * S.row(Up)) +
+           T * (S.row(Vp).transpose() * S.row(Vp) + S.row(Wp).transpose() * S.row(Wp)));
+      // Inertia of the mass points: mass, Coriolis and centrifugal stiffness.
+      Eigen::Matrix<double, 3, kElementDofs> SA;
+      SA << S.row(Wp), S.row(Vp), S.row(PHI);
+      for (const auto& pt : section_points(sec)) {
+        const Vec3 rho(0.0, pt.eta * c - pt.zeta * sn, pt.eta * sn + pt.zeta * c);
+        Eigen::Matrix<double, 3, kElementDofs> d1;
+        d1.row(0) = S.row(U) - rho.y() * S.row(Vp) - rho.z() * S.row(Wp);
+        d1.row(1) = S.row(V) - rho.z() * S.row(PHI);
+        d1.row(2) = S.row(W) + rho.y() * S.row(PHI);
+        const Eigen::Matrix<double, 3, kElementDofs> J = Pc * d1;
+        const Vec3 p0 = p.root * kX + Pc * (Vec3(s_axis, 0.0, 0.0) + rho);
+        Mat3 C;  // p0 . P . (second-order position) per pair of section angles
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) {
+            const int lo = std::min(a, b), hi = std::max(a, b);
+            const Vec3 q = Pc * generator(lo, generator(hi, rho));
+            C(a, b) = p0.x() * q.x() + p0.y() * q.y();
+          }
+        Eigen::Matrix<double, 3, kElementDofs> zJ;
+        for (int k = 0; k < kElementDofs; ++k) zJ.col(k) = kZ.cross(Vec3(J.col(k)));
+        Eigen::Matrix<double, 3, kElementDofs> PJ = J;
+        PJ.row(2).setZero();
+        const double wm = w * pt.m;
+        Me.noalias() += wm * J.transpose() * J;
+        Ge.noalias() += 2.0 * Om * wm * J.transpose() * zJ;
+        Ke.noalias() -= Om * Om * wm * (PJ.transpose() * PJ + SA.transpose() * C * SA);
+      }
+    }
+    const auto g = local_to_global(e, E);
+    for (int i = 0; i < kElementDofs; ++i)
+      for (int j = 0; j < kElementDofs; ++j) {
+        M(g[i], g[j]) += Me(i, j);
+        G(g[i], g[j]) += Ge(i, j);
+        K(g[i], g[j]) += Ke(i, j);
+      }
+  }
+  // Root springs: hinges' slopes and the control system's twist.
+  const bool hinged = p.root_type == BeamRoot::hinged;
+  if (hinged && p.lag_hinge) K(2, 2) += p.lag_hinge_spring;
+  if (hinged && p.flap_hinge) K(4, 4) += p.flap_hinge_spring;
+  if (std::isfinite(p.control_stiffness)) K(5, 5) += p.control_stiffness;
+
+  const int n = num_dofs();
+  M_.resize(n, n);
+  G_.resize(n, n);
+  K_.resize(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      M_(i, j) = M(free_[i], free_[j]);
+      G_(i, j) = G(free_[i], free_[j]);
+      K_(i, j) = K(free_[i], free_[j]);
+    }
+  // Symmetric to roundoff by construction; make it exact for the eigensolver.
+  M_ = 0.5 * (M_ + M_.transpose()).eval();
+  K_ = 0.5 * (K_ + K_.transpose()).eval();
+}
+
+Eigen::Matrix<double, 6, 1> BeamFiniteElements::deflection(const Eigen::VectorXd& x_free,
+                                                           double r) const {
+  const auto& p = params_;
+  const double h = (1.0 - p.root) / p.elements;
+  const int e = std::min(p.elements - 1, std::max(0, int((r - p.root) / h)));
+  const double xi = (r - p.root) / h - e;
+  Eigen::VectorXd all = Eigen::VectorXd::Zero(total_);
+  for (int i = 0; i < num_dofs(); ++i) all(free_[i]) = x_free(i);
+  const auto g = local_to_global(e, p.elements);
+  Eigen::Matrix<double, kElementDofs, 1> loc;
+  for (int i = 0; i < kElementDofs; ++i) loc(i) = all(g[i]);
+  const SectionMap S = section_map(xi, h);
+  const Eigen::Matrix<double, kRows, 1> q = S * loc;
+  Eigen::Matrix<double, 6, 1> out;
+  out << q(U), q(V), q(W), q(Vp), q(Wp), q(PHI);
+  return out;
+}
+
+}  // namespace rotorsweep::structure
