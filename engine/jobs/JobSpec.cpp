@@ -6,6 +6,7 @@
 
 #include "engine/core/SpecError.hpp"
 #include "engine/core/Units.hpp"
+#include "engine/jobs/ElasticBladeJob.hpp"
 #include "engine/jobs/JobDefaults.hpp"
 
 namespace rotorsweep::jobs {
@@ -154,7 +155,12 @@ JobSpec parse_defaulted_job_spec(const json& j) {
 
   auto& b = ro.blade;
   const auto model = r.choice("/rotor/blade/model", {"rigid", "elastic"});
-  if (model == "elastic") not_yet("/rotor/blade/model", "the elastic blade");
+  if (model == "elastic") {
+    if (s.analysis != Analysis::kModes)
+      not_yet("/rotor/blade/model", "the elastic blade's trim, response and damping");
+    ro.elastic = true;
+    ro.elastic_blade = parse_elastic_blade(j);
+  }
   b.precone = deg(r.number("/rotor/precone_deg", -10, 15));
   b.twist = deg(r.number("/rotor/twist_deg", -30, 30));
   b.chord = std::numbers::pi * ro.solidity / ro.blades;

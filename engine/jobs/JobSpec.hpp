@@ -9,6 +9,7 @@
 #include "engine/aero/AeroParams.hpp"
 #include "engine/inflow/InflowParams.hpp"
 #include "engine/rotor/RotorConfig.hpp"
+#include "engine/structure/ElasticBladeParams.hpp"
 #include "engine/structure/RigidBladeParams.hpp"
 
 namespace rotorsweep::jobs {
@@ -25,6 +26,8 @@ struct RotorSpec {
   double root_cutout = 0.0;  ///< r where lift starts (fraction of R)
   double tip_loss = 1.0;     ///< B: lift acts out to B, drag out to 1
   structure::RigidBladeParams blade;
+  bool elastic = false;                         ///< rotor.blade.model "elastic"
+  structure::ElasticBladeParams elastic_blade;  ///< its definition (when elastic)
   aero::AirfoilParams airfoil;
 };
 

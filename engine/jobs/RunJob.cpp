@@ -14,6 +14,7 @@
 #include "engine/core/KinsolSolver.hpp"
 #include "engine/core/SpecError.hpp"
 #include "engine/core/Units.hpp"
+#include "engine/jobs/ElasticBladeJob.hpp"
 #include "engine/jobs/JobDefaults.hpp"
 #include "engine/jobs/JobSpec.hpp"
 #include "engine/jobs/SchemaValidator.hpp"
@@ -173,6 +174,11 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
   json out;
   rotor::RotorConfig cfg = rotor_config(s);
 
+  if (s.analysis == Analysis::kModes && s.rotor.elastic) {
+    out["modes"] = elastic_modes_json(s.rotor.elastic_blade);
+    summary.message = "in vacuo rotating coupled modes of the elastic blade at the collective";
+    return out;
+  }
   if (s.analysis == Analysis::kModes) {
     cfg.aerodynamics = false;
     cfg.advance_ratio = 0.0;
@@ -279,6 +285,7 @@ void check_defaulted(const nlohmann::json& defaulted) {
   const JobSpec s = parse_defaulted_job_spec(defaulted);
   // Spring sizing errors are spec errors; the blade alone sizes its springs (a whole rotor
   // model would also build its quadrature and state layout for nothing).
+  if (s.rotor.elastic) return;  // parse_elastic_blade built and checked the beam
   const structure::RigidBlade check(rotor_config(s).blade);
   (void)check;
 }

@@ -1,0 +1,235 @@
+#include "engine/jobs/ElasticBladeJob.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "engine/core/SpecError.hpp"
+#include "engine/structure/BeamModes.hpp"
+#include "engine/structure/TargetFrequencies.hpp"
+
+namespace rotorsweep::jobs {
+
+namespace {
+
+using nlohmann::json;
+using structure::BeamSection;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+const std::string kBlade = "/rotor/blade";
+
+/// One object of rotor.blade (stiffness or inertia): each field a number or, with "r", an
+/// array of one value per radius; linear between radii, constant beyond.
+class Distribution {
+ public:
+  Distribution(const json& blade, const std::string& key, const std::vector<std::string>& fields,
+               const std::vector<double>& lower, const std::vector<bool>& open)
+      : ptr_(kBlade + "/" + key) {
+    const auto it = blade.find(key);
+    if (it == blade.end()) return;
+    const json& o = *it;
+    if (!o.is_object()) throw SpecError(ptr_, "expected an object");
+    if (const auto r = o.find("r"); r != o.end()) {
+      if (!r->is_array() || r->empty())
+        throw SpecError(ptr_ + "/r", "expected a non-empty array of radii (over R)");
+      for (size_t i = 0; i < r->size(); ++i) {
+        const std::string p = ptr_ + "/r/" + std::to_string(i);
+        if (!(*r)[i].is_number()) throw SpecError(p, "expected a number");
+        const double x = (*r)[i].get<double>();
+        if (!(x >= 0.0 && x <= 1.0)) throw SpecError(p, "expected a radius in [0, 1]");
+        if (i > 0 && !(x > r_.back())) throw SpecError(p, "radii must be increasing");
+        r_.push_back(x);
+      }
+    }
+    for (auto f = o.begin(); f != o.end(); ++f) {
+      if (f.key() == "r") continue;
+      const auto k = std::find(fields.begin(), fields.end(), f.key());
+      if (k == fields.end()) throw SpecError(ptr_ + "/" + f.key(), "unknown field");
+      const size_t idx = size_t(k - fields.begin());
+      const std::string p = ptr_ + "/" + f.key();
+      std::vector<double> v;
+      if (f->is_number()) {
+        v.push_back(f->get<double>());
+      } else if (f->is_array()) {
+        if (r_.empty()) throw SpecError(p, "an array needs the radii r beside it");
+        if (f->size() != r_.size())
+          throw SpecError(p, "expected " + std::to_string(r_.size()) + " values (one per r), got " +
+                                 std::to_string(f->size()));
+        for (const auto& x : *f) {
+          if (!x.is_number()) throw SpecError(p, "expected numbers");
+          v.push_back(x.get<double>());
+        }
+      } else {
+        throw SpecError(p, "expected a number or an array of numbers");
+      }
+      for (size_t i = 0; i < v.size(); ++i) {
+        const std::string pi = f->is_array() ? p + "/" + std::to_string(i) : p;
+        if (!std::isfinite(v[i]) || (open[idx] ? v[i] <= lower[idx] : v[i] < lower[idx]))
+          throw SpecError(pi, std::string("expected a number ") + (open[idx] ? "> " : ">= ") +
+                                  std::to_string(lower[idx]) + ", got " + std::to_string(v[i]));
+      }
+      values_.emplace_back(f.key(), std::move(v));
+    }
+  }
+  const std::vector<double>& radii() const { return r_; }
+  /// The field at radius x, or `fallback` when the job does not give it.
+  double at(const std::string& field, double x, double fallback) const {
+    for (const auto& [k, v] : values_) {
+      if (k != field) continue;
+      if (v.size() == 1 || x <= r_.front()) return v.front();
+      if (x >= r_.back()) return v.back();
+      const size_t i = size_t(std::upper_bound(r_.begin(), r_.end(), x) - r_.begin()) - 1;
+      return v[i] + (x - r_[i]) / (r_[i + 1] - r_[i]) * (v[i + 1] - v[i]);
+    }
+    return fallback;
+  }
+
+ private:
+  std::string ptr_;
+  std::vector<double> r_;
+  std::vector<std::pair<std::string, std::vector<double>>> values_;
+};
+
+double number_or(const json& o, const std::string& key, const std::string& ptr, double fallback,
+                 double lo, double hi) {
+  const auto it = o.find(key);
+  if (it == o.end()) return fallback;
+  if (!it->is_number()) throw SpecError(ptr, "expected a number");
+  const double x = it->get<double>();
+  if (!(x >= lo && x <= hi))
+    throw SpecError(ptr, "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                             "], got " + std::to_string(x));
+  return x;
+}
+
+}  // namespace
+
+structure::ElasticBladeParams parse_elastic_blade(const json& job) {
+  const json& rotor = job.at("rotor");
+  const json& blade = rotor.at("blade");
+  structure::ElasticBladeParams out;
+  auto& beam = out.beam;
+  const double inf = std::numeric_limits<double>::infinity();
+
+  const Distribution stiff(blade, "stiffness", {"EI_flap", "EI_lag", "GJ", "EA"}, {0, 0, 0, 0},
+                           {true, true, true, true});
+  const Distribution inert(blade, "inertia",
+                           {"mass", "km1", "km2", "kA", "cg_offset", "tension_offset"},
+                           {0, 0, 0, 0, -inf, -inf}, {true, false, true, false, false, false});
+  std::vector<double> r = stiff.radii();
+  r.insert(r.end(), inert.radii().begin(), inert.radii().end());
+  std::sort(r.begin(), r.end());
+  r.erase(std::unique(r.begin(), r.end()), r.end());
+  if (r.empty()) r.push_back(0.0);
+  const BeamSection d;  // seed 002's Table 1 (BeamSection.hpp)
+  beam.properties.r = r;
+  beam.properties.sections.clear();
+  for (double x : r) {
+    BeamSection s;
+    s.EI_flap = stiff.at("EI_flap", x, d.EI_flap);
+    s.EI_lag = stiff.at("EI_lag", x, d.EI_lag);
+    s.GJ = stiff.at("GJ", x, d.GJ);
+    s.EA = stiff.at("EA", x, d.EA);
+    s.mass = inert.at("mass", x, d.mass);
+    s.km1 = inert.at("km1", x, d.km1);
+    s.km2 = inert.at("km2", x, d.km2);
+    s.kA = inert.at("kA", x, d.kA);
+    s.cg_offset = inert.at("cg_offset", x, d.cg_offset);
+    s.tension_offset = inert.at("tension_offset", x, d.tension_offset);
+    if (std::abs(s.cg_offset) > s.km2)
+      throw SpecError(kBlade + "/inertia/cg_offset",
+                      "must not exceed km2 (the radius of gyration about the elastic axis "
+                      "includes the cg offset)");
+    beam.properties.sections.push_back(s);
+  }
+
+  beam.root = number_or(blade, "hinge_offset", kBlade + "/hinge_offset", 0.0, 0.0, 0.5);
+  if (const auto it = blade.find("root"); it != blade.end()) {
+    if (*it == "hinged") {
+      beam.root_type = structure::BeamRoot::hinged;
+    } else if (*it != "cantilever") {
+      throw SpecError(kBlade + "/root", "expected one of cantilever, hinged");
+    }
+  }
+  beam.control_stiffness =
+      number_or(blade, "control_stiffness", kBlade + "/control_stiffness", inf, 0.0, 1e12);
+  beam.precone = kDeg * number_or(rotor, "precone_deg", "/rotor/precone_deg", 0.0, -10, 15);
+  beam.twist = kDeg * number_or(rotor, "twist_deg", "/rotor/twist_deg", 0.0, -30, 30);
+  beam.pitch = 0.0;
+  if (const auto t = job.find("trim"); t != job.end() && t->contains("controls_deg"))
+    beam.pitch = kDeg * number_or(t->at("controls_deg"), "theta0", "/trim/controls_deg/theta0", 0.0,
+                                  -90, 90);
+  beam.elements = 10;
+  if (const auto it = blade.find("elements"); it != blade.end()) {
+    if (!it->is_number_integer() || it->get<int>() < 1 || it->get<int>() > 50)
+      throw SpecError(kBlade + "/elements", "expected an integer in [1, 50]");
+    beam.elements = it->get<int>();
+  }
+  if (const auto it = blade.find("modes"); it != blade.end()) {
+    if (!it->is_number_integer() || it->get<int>() < 1 || it->get<int>() > 20)
+      throw SpecError(kBlade + "/modes", "expected an integer in [1, 20]");
+    out.modes = it->get<int>();
+  }
+  if (const auto it = blade.find("damping"); it != blade.end() && it->contains("modes"))
+    out.damping = number_or(*it, "modes", kBlade + "/damping/modes", 0.0, 0.0, 1.0);
+
+  structure::TargetFrequencies targets;
+  if (const auto it = blade.find("target_frequencies_per_rev"); it != blade.end()) {
+    const std::string p = kBlade + "/target_frequencies_per_rev";
+    if (!it->is_object()) throw SpecError(p, "expected an object with flap, lag, torsion");
+    for (auto f = it->begin(); f != it->end(); ++f)
+      if (f.key() != "flap" && f.key() != "lag" && f.key() != "torsion")
+        throw SpecError(p + "/" + f.key(), "unknown field (flap, lag, torsion)");
+    targets.flap = number_or(*it, "flap", p + "/flap", 0.0, 1e-9, 50.0);
+    targets.lag = number_or(*it, "lag", p + "/lag", 0.0, 1e-9, 50.0);
+    targets.torsion = number_or(*it, "torsion", p + "/torsion", 0.0, 1e-9, 50.0);
+  }
+  // Check the beam as defined (errors name the stiffness and inertia fields) before sizing.
+  { const structure::BeamFiniteElements check(beam); }
+  structure::meet_target_frequencies(beam, targets);
+  return out;
+}
+
+json elastic_modes_json(const structure::ElasticBladeParams& blade) {
+  const structure::BeamFiniteElements fe(blade.beam);
+  const auto modes = structure::beam_modes(fe, blade.modes);
+  constexpr int kStations = 21;
+  const double root = blade.beam.root;
+  json out = json::array();
+  for (const auto& m : modes) {
+    std::vector<double> r(kStations), comp[4];
+    double largest = 0.0, sign = 1.0;
+    for (int i = 0; i < kStations; ++i) {
+      r[i] = root + (1.0 - root) * i / (kStations - 1);
+      const auto d = fe.deflection(m.shape, r[i]);
+      // axial, lag (positive against the rotation, as the rigid blade's), flap, torsion
+      const double c[4] = {d(0), -d(1), d(2), d(5)};
+      for (int k = 0; k < 4; ++k) {
+        comp[k].push_back(c[k]);
+        if (std::abs(c[k]) > largest) {
+          largest = std::abs(c[k]);
+          sign = c[k] < 0.0 ? -1.0 : 1.0;
+        }
+      }
+    }
+    const double scale = largest > 0.0 ? sign / largest : 1.0;
+    json shape = {{"r", r}};
+    json part = json::object();
+    for (int k = 0; k < 4; ++k) {
+      const char* name = structure::field_name(structure::BeamField(k));
+      for (double& v : comp[k]) v *= scale;
+      shape[name] = comp[k];
+      part[name] = m.share[k];
+    }
+    out.push_back({{"label", m.label},
+                   {"frequency_per_rev", m.frequency},
+                   {"participation", part},
+                   {"shape", shape}});
+  }
+  return out;
+}
+
+}  // namespace rotorsweep::jobs

@@ -1,0 +1,25 @@
+#pragma once
+/// \file ElasticBladeJob.hpp
+/// The elastic blade's part of a job: its definition (rotor.blade with model "elastic") and
+/// the result of `analysis: "modes"` for it.
+
+#include <nlohmann/json.hpp>
+
+#include "engine/structure/ElasticBladeParams.hpp"
+
+namespace rotorsweep::jobs {
+
+/// The elastic blade of a defaulted job: rotor.blade.stiffness and .inertia (uniform values
+/// or distributions over r, nondimensional as structure/BeamSection.hpp),
+/// target_frequencies_per_rev, root, hinge_offset, control_stiffness, elements, modes,
+/// damping.modes; rotor.precone_deg and twist_deg. The pitch is the job's collective
+/// (trim.controls_deg.theta0). Throws SpecError naming the field.
+structure::ElasticBladeParams parse_elastic_blade(const nlohmann::json& job);
+
+/// modes: [{label, frequency_per_rev, participation {axial, lag, flap, torsion}, shape {r,
+/// axial, lag, flap, torsion}}] of the elastic blade in vacuo at its pitch. Shapes at 21
+/// equally spaced radii from the root to the tip, scaled so that the largest deflection
+/// component (over R, or rad for torsion) is +1.
+nlohmann::json elastic_modes_json(const structure::ElasticBladeParams& blade);
+
+}  // namespace rotorsweep::jobs
