@@ -105,12 +105,17 @@ double number_or(const json& o, const std::string& key, const std::string& ptr, 
   return x;
 }
 
-}  // namespace
+/// The elastic blade's fields of a job, each checked on its own (no beam built, no sizing).
+struct ElasticFields {
+  structure::ElasticBladeParams params;
+  structure::TargetFrequencies targets;
+};
 
-structure::ElasticBladeParams parse_elastic_blade(const json& job) {
+ElasticFields read_fields(const json& job) {
+  ElasticFields fields;
   const json& rotor = job.at("rotor");
   const json& blade = rotor.at("blade");
-  structure::ElasticBladeParams out;
+  structure::ElasticBladeParams& out = fields.params;
   auto& beam = out.beam;
   const double inf = std::numeric_limits<double>::infinity();
 
@@ -176,7 +181,7 @@ structure::ElasticBladeParams parse_elastic_blade(const json& job) {
   if (const auto it = blade.find("damping"); it != blade.end() && it->contains("modes"))
     out.damping = number_or(*it, "modes", kBlade + "/damping/modes", 0.0, 0.0, 1.0);
 
-  structure::TargetFrequencies targets;
+  structure::TargetFrequencies& targets = fields.targets;
   if (const auto it = blade.find("target_frequencies_per_rev"); it != blade.end()) {
     const std::string p = kBlade + "/target_frequencies_per_rev";
     if (!it->is_object()) throw SpecError(p, "expected an object with flap, lag, torsion");
@@ -187,10 +192,19 @@ structure::ElasticBladeParams parse_elastic_blade(const json& job) {
     targets.lag = number_or(*it, "lag", p + "/lag", 0.0, 1e-9, 50.0);
     targets.torsion = number_or(*it, "torsion", p + "/torsion", 0.0, 1e-9, 50.0);
   }
+  return fields;
+}
+
+}  // namespace
+
+void check_elastic_blade_fields(const json& job) { (void)read_fields(job); }
+
+structure::ElasticBladeParams parse_elastic_blade(const json& job) {
+  ElasticFields f = read_fields(job);
   // Check the beam as defined (errors name the stiffness and inertia fields) before sizing.
-  { const structure::BeamFiniteElements check(beam); }
-  structure::meet_target_frequencies(beam, targets);
-  return out;
+  { const structure::BeamFiniteElements check(f.params.beam); }
+  structure::meet_target_frequencies(f.params.beam, f.targets);
+  return f.params;
 }
 
 json elastic_modes_json(const structure::ElasticBladeParams& blade) {

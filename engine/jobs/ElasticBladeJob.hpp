@@ -16,6 +16,10 @@ namespace rotorsweep::jobs {
 /// (trim.controls_deg.theta0). Throws SpecError naming the field.
 structure::ElasticBladeParams parse_elastic_blade(const nlohmann::json& job);
 
+/// The same fields' types and bounds only, for a job whose blade is rigid (a field of the
+/// elastic model is checked against the schema's bounds all the same).
+void check_elastic_blade_fields(const nlohmann::json& job);
+
 /// modes: [{label, frequency_per_rev, participation {axial, lag, flap, torsion}, shape {r,
 /// axial, lag, flap, torsion}}] of the elastic blade in vacuo at its pitch. Shapes at 21
 /// equally spaced radii from the root to the tip, scaled so that the largest deflection

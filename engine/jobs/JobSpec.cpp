@@ -160,6 +160,8 @@ JobSpec parse_defaulted_job_spec(const json& j) {
       not_yet("/rotor/blade/model", "the elastic blade's trim, response and damping");
     ro.elastic = true;
     ro.elastic_blade = parse_elastic_blade(j);
+  } else {
+    check_elastic_blade_fields(j);
   }
   b.precone = deg(r.number("/rotor/precone_deg", -10, 15));
   b.twist = deg(r.number("/rotor/twist_deg", -30, 30));

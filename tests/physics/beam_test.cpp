@@ -188,5 +188,29 @@ TEST(BeamHinged, StiffHingedBladeHasTheRigidFrequencies) {
   }
 }
 
+// Precone: a stiff beam with a lag hinge at e and its flap held at the precone angle beta_p
+// is the rigid blade's lag about the coned position with the flap held (engine/DESIGN.md,
+// rigid blade: nu^2 I_zeta = e S cos beta_p - sin^2 beta_p (I_beta - J_c) without a lag
+// spring, from the exact rigid-body kinematics; here I_beta = (1 - e)^3 / 3, S = (1 - e)^2 / 2,
+// J_c = m km2^2 (1 - e) the chordwise inertia, I_zeta = I_beta + J_c). Validation of the
+// beam's precone geometry (coned axis, tension along it, foreshortening) against the rigid
+// closed form; O(1 / EI) as above.
+TEST(BeamHinged, PreconedLagWithTheFlapHeld) {
+  const double e = 0.15, km2 = 0.02, L = 1 - e;
+  for (double beta_p_deg : {3.0, 8.0}) {
+    const double bp = beta_p_deg * std::numbers::pi / 180.0;
+    BeamParams p = unit_beam(1e4, 1e4, 1.0, 10);
+    p.root = e;
+    p.root_type = BeamRoot::hinged;
+    p.flap_hinge = false;
+    p.precone = bp;
+    p.properties.sections[0].km2 = km2;
+    const BeamFiniteElements beam(only(p, true, true, false));
+    const double I = L * L * L / 3.0, S = L * L / 2.0, Jc = km2 * km2 * L;
+    const double nu2 = (e * S * std::cos(bp) - std::pow(std::sin(bp), 2) * (I - Jc)) / (I + Jc);
+    EXPECT_NEAR(family(beam, BeamField::lag)[0], std::sqrt(nu2), 3e-5) << beta_p_deg;
+  }
+}
+
 }  // namespace
 }  // namespace rotorsweep::test

@@ -50,7 +50,7 @@ json full_job() {
         "cg_offset_chord": 0, "ac_offset_chord": 0, "pitch_radius_of_gyration_chord": 0.25,
         "flap_lag_coupling": 0.5, "pitch_flap_coupling": -0.4, "pitch_lag_coupling": 0.2,
         "damping": {"flap": 0, "lag": 0.01, "torsion": 0.02},
-        "elements": 10, "modes": 6, "stiffness": {"EI_flap": 0.01}, "inertia": {"m": 1}
+        "elements": 10, "modes": 6, "stiffness": {"EI_flap": 0.01}, "inertia": {"mass": 1}
       },
       "airfoil": {"lift_slope": 5.73, "cd0": 0.0079, "cm0": 0, "table": "NACA0012"}
     },
@@ -396,12 +396,17 @@ TEST(JobSchema, PointerTokensAreEscaped) {
   EXPECT_EQ(found[0].pointer, "/rotor/a~1b~0c");
 }
 
-TEST(JobSchema, FreeFormElasticBlocksAcceptAnything) {
+TEST(JobSchema, ElasticBlocksHaveFixedFields) {
   json job = minimal_job();
   job["rotor"]["blade"]["model"] = "elastic";
-  job["rotor"]["blade"]["stiffness"] = {{"anything", {1, 2, 3}}};
-  job["rotor"]["blade"]["inertia"] = {{"whatever", "goes"}};
+  job["rotor"]["blade"]["stiffness"] = {{"r", {0.0, 0.5, 1.0}}, {"EI_flap", {0.02, 0.01, 0.005}},
+                                        {"GJ", 0.006}};
+  job["rotor"]["blade"]["inertia"] = {{"mass", 1.0}, {"km2", 0.025}};
   EXPECT_TRUE(job_violations(job).empty());
+  job["rotor"]["blade"]["inertia"] = {{"whatever", "goes"}};
+  const auto found = job_violations(job);
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found[0].pointer, "/rotor/blade/inertia/whatever");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -453,7 +458,7 @@ void check_documented_and_closed(const json& node, const std::string& where,
 
 TEST(Schemas, EveryObjectIsClosedAndEveryPropertyDescribed) {
   check_documented_and_closed(json::parse(rotorsweep::jobs::schema_text(SchemaKind::kJob)), "",
-                              {"/blade/stiffness", "/blade/inertia"});
+                              {});
   check_documented_and_closed(json::parse(rotorsweep::jobs::schema_text(SchemaKind::kResult)), "",
                               {"/response/harmonics", "/response/hub_loads", "/response/root_loads",
                                "/damping/modes/items/participation", "/modes/items", "/spec"});
