@@ -399,8 +399,8 @@ TEST(JobSchema, PointerTokensAreEscaped) {
 TEST(JobSchema, ElasticBlocksHaveFixedFields) {
   json job = minimal_job();
   job["rotor"]["blade"]["model"] = "elastic";
-  job["rotor"]["blade"]["stiffness"] = {{"r", {0.0, 0.5, 1.0}}, {"EI_flap", {0.02, 0.01, 0.005}},
-                                        {"GJ", 0.006}};
+  job["rotor"]["blade"]["stiffness"] = {
+      {"r", {0.0, 0.5, 1.0}}, {"EI_flap", {0.02, 0.01, 0.005}}, {"GJ", 0.006}};
   job["rotor"]["blade"]["inertia"] = {{"mass", 1.0}, {"km2", 0.025}};
   EXPECT_TRUE(job_violations(job).empty());
   job["rotor"]["blade"]["inertia"] = {{"whatever", "goes"}};
@@ -457,8 +457,7 @@ void check_documented_and_closed(const json& node, const std::string& where,
 }
 
 TEST(Schemas, EveryObjectIsClosedAndEveryPropertyDescribed) {
-  check_documented_and_closed(json::parse(rotorsweep::jobs::schema_text(SchemaKind::kJob)), "",
-                              {});
+  check_documented_and_closed(json::parse(rotorsweep::jobs::schema_text(SchemaKind::kJob)), "", {});
   check_documented_and_closed(json::parse(rotorsweep::jobs::schema_text(SchemaKind::kResult)), "",
                               {"/response/harmonics", "/response/hub_loads", "/response/root_loads",
                                "/damping/modes/items/participation", "/modes/items", "/spec"});
