@@ -231,8 +231,13 @@ void BeamFiniteElements::assemble() {
     tension_at_node_[e] =
         tension_at_node_[e + 1] + integrated_density(p.root + e * h, p.root + (e + 1) * h);
 
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(total_, total_);
-  Eigen::MatrixXd G = M, K = M;
+  // Assembled straight into the free dofs (slot -1: held by the root conditions).
+  std::vector<int> slot(total_, -1);
+  for (int i = 0; i < num_dofs(); ++i) slot[free_[i]] = i;
+  const int n = num_dofs();
+  M_.setZero(n, n);
+  G_.setZero(n, n);
+  K_.setZero(n, n);
   const Mat3 Pc = rot_y(-p.precone);
   const GaussRule rule = gauss_legendre(kGaussPoints, 0.0, 1.0);
   for (int e = 0; e < E; ++e) {
@@ -284,29 +289,26 @@ void BeamFiniteElements::assemble() {
       }
     }
     const auto g = local_to_global(e, E);
-    for (int i = 0; i < kElementDofs; ++i)
+    for (int i = 0; i < kElementDofs; ++i) {
+      const int a = slot[g[i]];
+      if (a < 0) continue;
       for (int j = 0; j < kElementDofs; ++j) {
-        M(g[i], g[j]) += Me(i, j);
-        G(g[i], g[j]) += Ge(i, j);
-        K(g[i], g[j]) += Ke(i, j);
+        const int b = slot[g[j]];
+        if (b < 0) continue;
+        M_(a, b) += Me(i, j);
+        G_(a, b) += Ge(i, j);
+        K_(a, b) += Ke(i, j);
       }
+    }
   }
   // Root springs: hinges' slopes and the control system's twist.
   const bool hinged = p.root_type == BeamRoot::hinged;
-  if (hinged && p.lag_hinge) K(2, 2) += p.lag_hinge_spring;
-  if (hinged && p.flap_hinge) K(4, 4) += p.flap_hinge_spring;
-  if (std::isfinite(p.control_stiffness)) K(5, 5) += p.control_stiffness;
-
-  const int n = num_dofs();
-  M_.resize(n, n);
-  G_.resize(n, n);
-  K_.resize(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      M_(i, j) = M(free_[i], free_[j]);
-      G_(i, j) = G(free_[i], free_[j]);
-      K_(i, j) = K(free_[i], free_[j]);
-    }
+  auto spring = [&](int dof, double k) {
+    if (slot[dof] >= 0) K_(slot[dof], slot[dof]) += k;
+  };
+  if (hinged && p.lag_hinge) spring(2, p.lag_hinge_spring);
+  if (hinged && p.flap_hinge) spring(4, p.flap_hinge_spring);
+  if (std::isfinite(p.control_stiffness)) spring(5, p.control_stiffness);
   // Symmetric to roundoff by construction; make it exact for the eigensolver.
   M_ = 0.5 * (M_ + M_.transpose()).eval();
   K_ = 0.5 * (K_ + K_.transpose()).eval();
