@@ -59,7 +59,10 @@ RotorModel::RotorModel(const RotorConfig& config)
   layout_.aero = config_.aerodynamics ? aero::states_per_station(section_) : 0;
   layout_.inflow = config_.aerodynamics ? inflow::inflow_states(inflow_) : 0;
   events_per_station_ = config_.aerodynamics ? aero::events_per_station(section_) : 0;
-  moving_stations_ = config_.aerodynamics && layout_.aero == 0 && config_.advance_ratio != 0.0;
+  // Stations move with the reverse-flow boundary only where they carry nothing: no section
+  // states and no switching modes (those belong to fixed stations).
+  moving_stations_ = config_.aerodynamics && layout_.aero == 0 && events_per_station_ == 0 &&
+                     config_.advance_ratio != 0.0;
   if (layout_.inflow > 0 && S != config_.blades && config_.advance_ratio != 0.0)
     throw std::invalid_argument(
         "an inflow model with states in forward flight needs every blade simulated");
