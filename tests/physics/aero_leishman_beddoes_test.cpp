@@ -15,6 +15,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <vector>
 
 #include "engine/aero/LeishmanBeddoes.hpp"
 #include "engine/aero/SectionOde.hpp"
@@ -199,6 +200,61 @@ TEST(LeishmanBeddoes, DeepStallLoopIsPeriodicAndSwitches) {
   for (std::size_t i = 0; i < r4.Cn.size(); ++i) EXPECT_NEAR(r4.Cn[i], r5.Cn[i], 1e-4);
   EXPECT_LT(r4.damping, 0.0);                      // deep stall: negative pitch damping
   EXPECT_NEAR(r4.Cn.front(), r4.Cn.back(), 1e-4);  // a closed loop
+}
+
+}  // namespace
+}  // namespace rotorsweep::test
+
+namespace rotorsweep::test {
+namespace {
+
+// Consistency (engine against itself): the deep-stall loop converges with the integration
+// tolerance (rtol 1e-6 -> 1e-9 -> 1e-12 changes C_N by less than 1e-4 then 1e-6, switches
+// included), and the model's derivative is continuous in its states away from the switches:
+// central differences of the right-hand side with steps 1e-6 and 1e-7 agree to 1e-5
+// (a finite-difference check of the Jacobian the integrator's Newton iteration uses).
+TEST(LeishmanBeddoes, ConvergesWithTheToleranceAndHasAConsistentJacobian) {
+  const aero::LeishmanBeddoes lb(aero::naca0012_leishman_beddoes(0.3));
+  aero::SectionMotionSpec motion;
+  motion.reduced_frequency = 0.1;
+  motion.alpha0 = 15.0 * kDeg;
+  motion.alpha1 = 10.0 * kDeg;
+  motion.cycles = 3;
+  std::vector<aero::SectionResponse> r;
+  for (double rtol : {1e-6, 1e-9, 1e-12}) {
+    IntegratorOptions o;
+    o.rtol = rtol;
+    o.atol = 1e-2 * rtol;
+    r.push_back(aero::section_response(lb, motion, 90, o));
+  }
+  double d1 = 0.0, d2 = 0.0;
+  for (std::size_t i = 0; i < r[0].Cn.size(); ++i) {
+    d1 = std::max(d1, std::abs(r[0].Cn[i] - r[2].Cn[i]));
+    d2 = std::max(d2, std::abs(r[1].Cn[i] - r[2].Cn[i]));
+  }
+  EXPECT_LT(d1, 1e-4);
+  EXPECT_LT(d2, 1e-6);
+  // Jacobian by central differences at a separated state (mode 1) with two steps.
+  double x[8], xp[8], xm[8], fp[8], fm[8];
+  lb.steady_state(17.0 * kDeg, x);
+  x[6] = 0.2;
+  x[7] = 3.0;
+  const aero::SectionMotion m = motion.at(1.0);
+  for (int j = 0; j < 8; ++j) {
+    double col[2][8];
+    for (int h = 0; h < 2; ++h) {
+      const double step = h == 0 ? 1e-6 : 1e-7;
+      std::copy(x, x + 8, xp);
+      std::copy(x, x + 8, xm);
+      xp[j] += step;
+      xm[j] -= step;
+      lb.derivative(m, xp, 1, fp);
+      lb.derivative(m, xm, 1, fm);
+      for (int i = 0; i < 8; ++i) col[h][i] = (fp[i] - fm[i]) / (2 * step);
+    }
+    for (int i = 0; i < 8; ++i)
+      EXPECT_NEAR(col[0][i], col[1][i], 1e-5 * (1.0 + std::abs(col[0][i]))) << i << "," << j;
+  }
 }
 
 }  // namespace
