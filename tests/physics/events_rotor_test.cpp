@@ -122,6 +122,42 @@ TEST(RotorEvents, SwitchingAzimuthsAndPeriodicStateMatchTheClosedForm) {
   for (int k = 0; k < 2; ++k) EXPECT_NEAR(xm(k), c.periodic_f(k, psi_mid), 1e-8);
 }
 
+// With every blade simulated, each blade's stations switch at the closed-form azimuths
+// shifted by its phase 2 pi m / N (events gathered over every station of every blade).
+TEST(RotorEvents, EveryStationOfEverySimulatedBladeSwitches) {
+  const Case c;
+  rotor::RotorConfig cfg = c.config();
+  cfg.simulated_blades = cfg.blades;
+  auto model = std::make_shared<const rotor::RotorModel>(cfg);
+  const int N = cfg.blades;
+  ASSERT_EQ(model->num_events(), N * 2 * 2);
+  Eigen::VectorXd x0(2 * N);
+  for (int m = 0; m < N; ++m)
+    for (int k = 0; k < 2; ++k) x0(2 * m + k) = c.periodic_f(k, 2 * kPi * m / N);
+  // The orbit's modes at psi = 0: separated where blade m's azimuth lies between the
+  // station's switch-on and switch-off (inside the hysteresis band initial_modes cannot tell).
+  std::vector<int> modes(2 * N);
+  for (int m = 0; m < N; ++m)
+    for (int k = 0; k < 2; ++k) {
+      const double psi_m = 2 * kPi * m / N;
+      modes[2 * m + k] = psi_m >= c.psi_on(k) && psi_m < c.psi_off(k) ? 1 : 0;
+    }
+  rotor::RotorOde ode(model, c.inputs());
+  ode.set_mode(modes);
+  CvodeIntegrator integ(ode);
+  const Eigen::VectorXd x1 = integ.integrate(0.0, x0, 2 * kPi);
+  EXPECT_EQ(ode.mode(), modes);
+  const auto& ev = integ.events_of_last_call();
+  ASSERT_EQ(ev.size(), static_cast<std::size_t>(4 * N));
+  for (const auto& e : ev) {
+    const int j = e.index % 2, k = (e.index / 2) % 2, m = e.index / 4;
+    double expected = (j == 0 ? c.psi_on(k) : c.psi_off(k)) - 2 * kPi * m / N;
+    if (expected < 0.0) expected += 2 * kPi;
+    EXPECT_NEAR(e.psi, expected, 1e-9) << "blade " << m << " station " << k << " event " << j;
+  }
+  for (int i = 0; i < 2 * N; ++i) EXPECT_NEAR(x1(i), x0(i), 1e-8);
+}
+
 // The same (psi0, x0, mode) gives the same bytes, on the instance and on a clone (which
 // copies the mode); an integration leaves the system in the mode reached at its end.
 TEST(RotorEvents, SameStartAndModeGiveTheSameBytes) {
