@@ -7,6 +7,7 @@
 ///   double lambda(r, psi, lambda_i, s) const    inflow ratio at radius r, blade azimuth psi
 ///   void derivative(forcing, s, sdot) const     s' from the rotor's instantaneous loads
 ///   bool trims_momentum() const                 lambda_i is a trim unknown (algebraic models)
+///   void add_station(r, psi, lift_dr, forcing)  optional: per-station pressure forcing
 ///
 /// lambda_i is the mean induced inflow input the trim sets for algebraic models; s points to
 /// the model's states in the rotor's state vector. The right-hand side is two-pass: every
@@ -16,6 +17,8 @@
 
 #include "engine/inflow/AlgebraicInflow.hpp"
 #include "engine/inflow/LaggedMomentumInflow.hpp"
+#include "engine/inflow/PetersHeInflow.hpp"
+#include "engine/inflow/PittPetersInflow.hpp"
 
 namespace rotorsweep::inflow {
 
@@ -55,7 +58,50 @@ class LaggedMomentumModel {
   LaggedMomentumInflow l_;
 };
 
-using InflowModel = std::variant<AlgebraicInflowModel, LaggedMomentumModel>;
+/// Pitt-Peters three-state dynamic inflow through the family's members.
+class PittPetersModel {
+ public:
+  explicit PittPetersModel(const PittPetersInflow& p) : p_(p) {}
+  int num_states() const { return 3; }
+  StateInfo state_info(int i) const { return p_.state_info(i); }
+  double lambda(double r, double psi, double /*lambda_i*/, const double* s) const {
+    return p_.lambda(r, psi, s);
+  }
+  void derivative(const InflowForcing& F, const double* s, double* sdot) const {
+    p_.derivative(F, s, sdot);
+  }
+  bool trims_momentum() const { return false; }
+  const PittPetersInflow& base() const { return p_; }
+
+ private:
+  PittPetersInflow p_;
+};
+
+/// The Peters-He generalized wake through the family's members, plus add_station (the
+/// pressure forcing from each station's lift, called by the rotor's blade pass).
+class PetersHeModel {
+ public:
+  explicit PetersHeModel(const PetersHeInflow& p) : p_(p) {}
+  int num_states() const { return p_.num_states(); }
+  StateInfo state_info(int i) const { return p_.state_info(i); }
+  double lambda(double r, double psi, double /*lambda_i*/, const double* s) const {
+    return p_.lambda(r, psi, s);
+  }
+  void add_station(double r, double psi, double lift_dr, InflowForcing& F) const {
+    p_.add_station(r, psi, lift_dr, F);
+  }
+  void derivative(const InflowForcing& F, const double* s, double* sdot) const {
+    p_.derivative(F, s, sdot);
+  }
+  bool trims_momentum() const { return false; }
+  const PetersHeInflow& base() const { return p_; }
+
+ private:
+  PetersHeInflow p_;
+};
+
+using InflowModel =
+    std::variant<AlgebraicInflowModel, LaggedMomentumModel, PittPetersModel, PetersHeModel>;
 
 inline int inflow_states(const InflowModel& m) {
   return std::visit([](const auto& i) { return i.num_states(); }, m);

@@ -208,11 +208,12 @@ JobSpec parse_defaulted_job_spec(const json& j) {
   // Inflow.
   const auto inflow =
       r.choice("/inflow/model", {"constant", "uniform", "linear", "pitt_peters", "peters_he"});
-  if (inflow == "pitt_peters" || inflow == "peters_he")
-    not_yet("/inflow/model", inflow + " inflow");
-  s.inflow.kind = inflow == "constant"  ? inflow::InflowKind::kConstant
-                  : inflow == "uniform" ? inflow::InflowKind::kUniform
-                                        : inflow::InflowKind::kLinear;
+  s.inflow.kind = inflow == "constant"      ? inflow::InflowKind::kConstant
+                  : inflow == "uniform"     ? inflow::InflowKind::kUniform
+                  : inflow == "pitt_peters" ? inflow::InflowKind::kPittPeters
+                  : inflow == "peters_he"   ? inflow::InflowKind::kPetersHe
+                                            : inflow::InflowKind::kLinear;
+  s.inflow.constant_L = r.boolean("/inflow/constant_L");
   if (s.inflow.kind == inflow::InflowKind::kConstant || r.has("/inflow/lambda"))
     s.inflow.lambda = r.number("/inflow/lambda", -0.5, 0.5);
   const auto lm = r.choice("/inflow/linear_model",
@@ -227,7 +228,7 @@ JobSpec parse_defaulted_job_spec(const json& j) {
   // Fields of models not implemented yet, and the dimensional rotor data no analysis uses
   // yet: checked against the schema's bounds all the same, so that a job is valid for the
   // engine exactly when it is for the schema (tests/schema/bounds_test.cpp).
-  if (r.has("/inflow/harmonics")) r.integer("/inflow/harmonics", 0, 12);
+  if (r.has("/inflow/harmonics")) s.inflow.harmonics = r.integer("/inflow/harmonics", 0, 12);
   if (r.has("/rotor/blade/elements")) r.integer("/rotor/blade/elements", 1, 50);
   if (r.has("/rotor/blade/modes")) r.integer("/rotor/blade/modes", 1, 20);
   for (const char* p : {"/rotor/radius_m", "/rotor/tip_speed_mps", "/rotor/rpm"})
@@ -283,6 +284,13 @@ JobSpec parse_defaulted_job_spec(const json& j) {
     if (!b.dofs.flap)
       throw SpecError("/rotor/blade/dofs", "wind_tunnel trim targets flapping: include \"flap\"");
   }
+
+  if (s.inflow.constant_L && !c.has_CT &&
+      (s.inflow.kind == inflow::InflowKind::kPittPeters ||
+       s.inflow.kind == inflow::InflowKind::kPetersHe))
+    throw SpecError("/inflow/constant_L",
+                    "constant_L freezes the wake at the momentum inflow of the thrust target: "
+                    "give CT, CT_sigma or CW");
 
   // Excitation.
   const json& pitch = r.node("/excitation/pitch");
@@ -343,8 +351,13 @@ rotor::RotorConfig rotor_config(const JobSpec& s) {
   c.advance_ratio = s.condition.advance_ratio;
   c.shaft_angle = s.condition.shaft_angle;
   for (const auto& e : s.excitation) c.excitation.push_back({e.harmonic, e.amplitude, e.phase});
-  // Every inflow model a job can name today is algebraic: auto means one blade.
-  c.simulated_blades = s.numerics.simulated_blades < 0 ? c.blades : 1;
+  // auto: every blade with a dynamic inflow (the blades couple through the wake), else one.
+  const bool dynamic = s.inflow.kind == inflow::InflowKind::kPittPeters ||
+                       s.inflow.kind == inflow::InflowKind::kPetersHe;
+  const int sb = s.numerics.simulated_blades;
+  c.simulated_blades = sb < 0 || (sb == 0 && dynamic) ? c.blades : 1;
+  // constant_L freezes the wake matrices at the momentum inflow of the thrust target.
+  c.inflow.reference_CT = s.condition.has_CT ? s.condition.CT : 0.0;
   return c;
 }
 

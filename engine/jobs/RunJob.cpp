@@ -14,6 +14,7 @@
 #include "engine/core/KinsolSolver.hpp"
 #include "engine/core/SpecError.hpp"
 #include "engine/core/Units.hpp"
+#include "engine/jobs/InflowJson.hpp"
 #include "engine/jobs/JobDefaults.hpp"
 #include "engine/jobs/JobSpec.hpp"
 #include "engine/jobs/SchemaValidator.hpp"
@@ -226,6 +227,10 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, Summary& summary) {
   const rotor::TrimSolution trim = rotor::trim_rotor(model, problem, guess, topt);
   summary = trim.summary;
   out["trim"] = trim_json(s, trim);
+  if (model.layout().inflow > 0) {  // inflow states: the orbit carries the induced inflow
+    out["trim"]["lambda_mean"] = mean_inflow_ratio(s, trim, model);
+    out["inflow"] = inflow_json(s, trim, model);
+  }
   if (!trim.converged) {
     throw PhysicsError("trim did not converge: " + trim.summary.termination + " (" +
                        trim.summary.message + "), residual " +

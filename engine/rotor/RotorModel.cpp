@@ -24,6 +24,20 @@ inflow::InflowModel make_inflow(const RotorConfig& c) {
     return inflow::LaggedMomentumModel(
         inflow::LaggedMomentumInflow(c.advance_ratio, c.shaft_angle, c.inflow_lag_tau));
   }
+  if (c.inflow.kind == inflow::InflowKind::kPittPeters) {
+    const double nu_ref =
+        inflow::AlgebraicInflow(inflow::InflowParams{}, c.advance_ratio, c.shaft_angle)
+            .momentum_lambda_i(c.inflow.reference_CT);
+    return inflow::PittPetersModel(
+        inflow::PittPetersInflow(c.advance_ratio, c.shaft_angle, c.inflow.constant_L, nu_ref));
+  }
+  if (c.inflow.kind == inflow::InflowKind::kPetersHe) {
+    const double nu_ref =
+        inflow::AlgebraicInflow(inflow::InflowParams{}, c.advance_ratio, c.shaft_angle)
+            .momentum_lambda_i(c.inflow.reference_CT);
+    return inflow::PetersHeModel(inflow::PetersHeInflow(
+        c.inflow.harmonics, c.advance_ratio, c.shaft_angle, c.inflow.constant_L, nu_ref));
+  }
   return inflow::AlgebraicInflowModel(
       inflow::AlgebraicInflow(c.inflow, c.advance_ratio, c.shaft_angle));
 }
@@ -32,7 +46,9 @@ inflow::InflowModel make_inflow(const RotorConfig& c) {
 /// model, or uniform inflow when the inflow model has states.
 inflow::InflowParams momentum_params(const RotorConfig& c) {
   inflow::InflowParams p = c.inflow;
-  if (c.inflow_lag_tau > 0.0) p.kind = inflow::InflowKind::kUniform;
+  if (c.inflow_lag_tau > 0.0 || c.inflow.kind == inflow::InflowKind::kPittPeters ||
+      c.inflow.kind == inflow::InflowKind::kPetersHe)
+    p.kind = inflow::InflowKind::kUniform;
   return p;
 }
 
@@ -63,7 +79,10 @@ RotorModel::RotorModel(const RotorConfig& config)
   layout_.stations = static_cast<int>(stations_.size());
   layout_.aero = config_.aerodynamics ? aero::states_per_station(section_) : 0;
   layout_.inflow = config_.aerodynamics ? inflow::inflow_states(inflow_) : 0;
-  if (layout_.inflow > 0 && S != config_.blades && config_.advance_ratio != 0.0)
+  // Inflow states driven by the moments (more than the thrust state) see every blade at its
+  // own azimuth even in hover.
+  if (layout_.inflow > 0 && S != config_.blades &&
+      (config_.advance_ratio != 0.0 || layout_.inflow > 1))
     throw std::invalid_argument(
         "an inflow model with states in forward flight needs every blade simulated");
 
@@ -104,8 +123,11 @@ bool RotorModel::trims_momentum() const {
 }
 
 double RotorModel::period(const RotorInputs& in) const {
+  // Inflow states beyond the thrust state couple the blades through the fixed-frame
+  // moments and the cyclic inflow each blade sees at its own azimuth: periodic coefficients
+  // in the blade coordinates even in hover (time-invariant only in multiblade coordinates).
   const bool constant = config_.advance_ratio == 0.0 && in.theta1c == 0.0 && in.theta1s == 0.0 &&
-                        config_.excitation.empty();
+                        config_.excitation.empty() && layout_.inflow <= 1;
   return constant ? 0.0 : units::kTwoPi;
 }
 
@@ -199,6 +221,13 @@ int RotorModel::blade_pass(const Blade& blade, const Section& sec, const Inflow&
       c.Mz +=
           st.weight * (pk.p.x() * L.force.y() - pk.p.y() * L.force.x() + L.moment * pk.frame(2, 0));
       if (forcing) moment += st.weight * (pk.p.cross(L.force) + L.moment * pk.frame.col(0));
+      if constexpr (requires { inf.add_station(0.0, 0.0, 0.0, c.forcing); }) {
+        // Pressure forcing: this station's lift L dr over rho Omega^2 R^3 (pi CT summed).
+        inf.add_station(
+            st.r, psi_m,
+            units::kPi * coefficient_factor() / layout_.blades * st.weight * L.force.z(),
+            c.forcing);
+      }
     }
     if (forcing) {
       // Rotating (radial, lead, up) -> fixed (aft, starboard, up) at the blade's azimuth.
@@ -224,11 +253,7 @@ void RotorModel::inflow_pass(const Inflow& inf, const Eigen::VectorXd& x,
                              const std::vector<BladeContribution>& blades,
                              Eigen::VectorXd& xdot) const {
   inflow::InflowForcing F;
-  for (const auto& b : blades) {
-    F.CT += b.forcing.CT;
-    F.CMx += b.forcing.CMx;
-    F.CMy += b.forcing.CMy;
-  }
+  for (const auto& b : blades) F += b.forcing;
   const int io = layout_.inflow_offset();
   inf.derivative(F, x.data() + io, xdot.data() + io);
 }
@@ -385,6 +410,9 @@ Eigen::VectorXd RotorModel::initial_state(const RotorInputs& in, double lambda_i
   Eigen::VectorXd x = Eigen::VectorXd::Zero(size());
   // The uniform induced inflow is the first inflow state of every model of the family so far.
   if (layout_.inflow > 0) x(layout_.inflow_offset()) = lambda_i;
+  // Peters-He: the uniform part is phi_1^0 alpha_1^0 = sqrt(3) alpha_1^0.
+  if (std::holds_alternative<inflow::PetersHeModel>(inflow_))
+    x(layout_.inflow_offset()) = lambda_i / std::sqrt(3.0);
   if (layout_.aero > 0) {
     std::visit(
         [&](const auto& blade, const auto& sec, const auto& inf) {

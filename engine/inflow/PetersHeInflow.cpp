@@ -1,0 +1,136 @@
+#include "engine/inflow/PetersHeInflow.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace rotorsweep::inflow {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+}
+
+PetersHeInflow::PetersHeInflow(int M, double mu, double shaft_angle, bool constant_L, double nu_ref)
+    : terms_(peters_he_terms(M)),
+      mu_(mu),
+      lambda_climb_(mu * std::tan(shaft_angle)),
+      constant_L_(constant_L),
+      nu_ref_(nu_ref) {
+  if (num_states() > kMaxWakeStates) throw std::invalid_argument("Peters-He: too many wake states");
+  for (const WakeTerm& t : terms_) {
+    // phi_n^m(r) = sqrt((2n + 1) H) sum_q r^q (-1)^((q - m)/2) (n + q)!! / (...)!!.
+    std::vector<double> c(t.n, 0.0);
+    const double scale = std::sqrt((2.0 * t.n + 1.0) * peters_he_H(t.n, t.m));
+    for (int q = t.m; q <= t.n - 1; q += 2) {
+      const double sign = ((q - t.m) / 2) % 2 == 0 ? 1.0 : -1.0;
+      c[q] =
+          scale * sign * double_factorial(t.n + q) /
+          (double_factorial(q - t.m) * double_factorial(q + t.m) * double_factorial(t.n - q - 1));
+    }
+    poly_.push_back(c);
+    K_.push_back(peters_he_K(t.n, t.m));
+  }
+  const int n = num_states();
+  Gamma_ = Eigen::MatrixXd::Zero(n, n);
+  c_ = Eigen::MatrixXd::Zero(n, n);
+  p_ = Eigen::MatrixXi::Zero(n, n);
+  q_ = Eigen::MatrixXi::Zero(n, n);
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      const WakeTerm &row = terms_[a], &col = terms_[b];
+      if (row.sine != col.sine) continue;
+      const int r = row.m, m = col.m;
+      Gamma_(a, b) = peters_he_Gamma(r, row.n, m, col.n);
+      if (!row.sine && r == 0) {
+        p_(a, b) = m;
+      } else {
+        const double sign = std::min(r, m) % 2 == 0 ? 1.0 : -1.0;
+        p_(a, b) = std::abs(m - r);
+        q_(a, b) = m + r;
+        c_(a, b) = row.sine ? -sign : sign;
+      }
+    }
+  }
+  if (constant_L_) {
+    double VT = 0.0, V = 0.0, X = 0.0;
+    flow(nu_ref_, VT, V, X);
+    frozen_.compute(gain(X));
+  }
+}
+
+StateInfo PetersHeInflow::state_info(int i) const {
+  const WakeTerm& t = terms_[i];
+  StateInfo s;
+  s.name = std::string("inflow.") + (t.sine ? "beta" : "alpha") + std::to_string(t.m) + "_" +
+           std::to_string(t.n);
+  s.dof = "inflow";
+  s.unit = "1 (over Omega R)";
+  s.scale = i == 0 ? 0.03 : 0.01;
+  s.component = "inflow";
+  return s;
+}
+
+double PetersHeInflow::shape(int i, double r) const {
+  const auto& c = poly_[i];
+  double v = 0.0;
+  for (int q = static_cast<int>(c.size()) - 1; q >= 0; --q) v = v * r + c[q];
+  return v;
+}
+
+double PetersHeInflow::lambda(double r, double psi, const double* s) const {
+  double v = lambda_climb_;
+  for (int i = 0; i < num_states(); ++i) {
+    const WakeTerm& t = terms_[i];
+    const double h = t.m == 0 ? 1.0 : t.sine ? std::sin(t.m * psi) : std::cos(t.m * psi);
+    v += shape(i, r) * h * s[i];
+  }
+  return v;
+}
+
+void PetersHeInflow::add_station(double r, double psi, double lift_dr, InflowForcing& F) const {
+  F.num_tau = num_states();
+  for (int i = 0; i < num_states(); ++i) {
+    const WakeTerm& t = terms_[i];
+    const double h = t.m == 0 ? 0.5 : t.sine ? std::sin(t.m * psi) : std::cos(t.m * psi);
+    F.tau[i] += lift_dr * shape(i, r) * h / kPi;
+  }
+}
+
+void PetersHeInflow::flow(double nu0, double& VT, double& V, double& X) const {
+  const double lam = lambda_climb_ + nu0;
+  VT = std::hypot(mu_, lam);
+  V = VT > 0.0 ? (mu_ * mu_ + lam * (lam + nu0)) / VT : 0.0;
+  X = mu_ > 0.0 ? mu_ / (VT + lam) : 0.0;
+}
+
+Eigen::MatrixXd PetersHeInflow::gain(double X) const {
+  const int n = num_states();
+  double pw[2 * 12 + 2];
+  pw[0] = 1.0;
+  for (int k = 1; k < 2 * 12 + 2; ++k) pw[k] = pw[k - 1] * X;
+  Eigen::MatrixXd L(n, n);
+  for (int b = 0; b < n; ++b)
+    for (int a = 0; a < n; ++a)
+      L(a, b) = Gamma_(a, b) == 0.0 ? 0.0 : Gamma_(a, b) * (pw[p_(a, b)] + c_(a, b) * pw[q_(a, b)]);
+  return L;
+}
+
+void PetersHeInflow::derivative(const InflowForcing& F, const double* s, double* sdot) const {
+  const int n = num_states();
+  const Eigen::Map<const Eigen::VectorXd> a(s, n);
+  double VT = 0.0, V = 0.0, X = 0.0;
+  flow(constant_L_ ? nu_ref_ : std::sqrt(3.0) * s[0], VT, V, X);
+  Eigen::VectorXd g;
+  if (constant_L_)
+    g = frozen_.solve(a);
+  else
+    g = gain(X).partialPivLu().solve(a);
+  for (int i = 0; i < n; ++i) {
+    const double tau = i < F.num_tau ? F.tau[i] : 0.0;
+    sdot[i] = (0.5 * tau - (i == 0 ? VT : V) * g(i)) / K_[i];
+  }
+}
+
+}  // namespace rotorsweep::inflow

@@ -1,0 +1,65 @@
+#pragma once
+/// \file PetersHeInflow.hpp
+/// The Peters-He generalized dynamic wake with states shared by all blades (Peters & He,
+/// J. Aircraft 32(2), 1995; seeds 003 and 004; closed forms in PetersHeMatrices.hpp):
+///
+///   lambda(r, psi) = mu tan(alpha_s) + sum_j phi_j^r(r) (alpha_j^r cos r psi + beta_j^r sin r
+///   psi), K alpha' + diag(V_T, V, ..., V) L(X)^-1 alpha = tau / 2,
+///
+/// over the optimum truncation at highest harmonic M ((M + 1)(M + 2) / 2 states), with
+/// nu0 = sqrt(3) alpha_1^0 the uniform part, V_T = sqrt(mu^2 + (lambda_c + nu0)^2) for the
+/// (0,1) state and V = (mu^2 + (lambda_c + nu0)(lambda_c + 2 nu0)) / V_T for the others,
+/// X = tan(chi / 2) = mu / (V_T + lambda_c + nu0). The pressure forcing tau is accumulated
+/// station by station from every blade's lift at its own azimuth (add_station), in the
+/// normalization of PetersHeMatrices.hpp: tau_n^0 = (1 / 2 pi) sum_q int L_q phi_n^0 dr,
+/// tau_n^m = (1 / pi) sum_q int L_q phi_n^m {cos, sin} m psi_q dr.
+/// `constant_L`: V, V_T and L frozen at a reference induced inflow (seed 004: the momentum
+/// value of the target thrust), factorised once when the model is built.
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "engine/core/OdeSystem.hpp"
+#include "engine/inflow/InflowForcing.hpp"
+#include "engine/inflow/PetersHeMatrices.hpp"
+
+namespace rotorsweep::inflow {
+
+class PetersHeInflow {
+ public:
+  /// \param M highest harmonic (0..12); \param mu advance ratio; \param shaft_angle rad.
+  PetersHeInflow(int M, double mu, double shaft_angle, bool constant_L = false,
+                 double nu_ref = 0.0);
+
+  int num_states() const { return static_cast<int>(terms_.size()); }
+  StateInfo state_info(int i) const;
+  const std::vector<WakeTerm>& terms() const { return terms_; }
+  double lambda(double r, double psi, const double* s) const;
+  /// Adds one station's lift to the pressure forcing: `lift_dr` is L_q dr over rho Omega^2 R^3
+  /// (summed over the blades it is pi CT), r the radius, psi the blade's azimuth.
+  void add_station(double r, double psi, double lift_dr, InflowForcing& F) const;
+  void derivative(const InflowForcing& F, const double* s, double* sdot) const;
+
+  /// phi of term i at r (from the polynomial coefficients).
+  double shape(int i, double r) const;
+  /// Mass-flow parameters at the uniform inflow nu0.
+  void flow(double nu0, double& VT, double& V, double& X) const;
+  /// L(X), from the coefficients precomputed when the model was built (equals
+  /// peters_he_gain(terms(), X)).
+  Eigen::MatrixXd gain(double X) const;
+
+ private:
+  std::vector<WakeTerm> terms_;
+  std::vector<std::vector<double>> poly_;  ///< phi_i(r) = sum_q poly_[i][q] r^q
+  std::vector<double> K_;
+  /// L(X)_ab = Gamma_ab (X^p_ab + c_ab X^q_ab), precomputed.
+  Eigen::MatrixXd Gamma_, c_;
+  Eigen::MatrixXi p_, q_;
+  double mu_;
+  double lambda_climb_;
+  bool constant_L_;
+  double nu_ref_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> frozen_;  ///< L at nu_ref (constant_L)
+};
+
+}  // namespace rotorsweep::inflow
