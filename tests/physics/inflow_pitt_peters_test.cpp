@@ -156,6 +156,28 @@ TEST(PittPeters, HoverTimeConstantsAndThrustStep) {
   }
 }
 
+// constant_L (seed 004): V, V_T and L frozen at nu_ref. At nu_ref = the state-dependent
+// steady nu0 the steady states coincide; the hover time constant of nu0 loses the mass-flow
+// feedback: M00 dnu' = dCT - 2 V_T(nu_ref) dnu, tau0 = (8 / 3 pi) / (2 nu_ref).
+TEST(PittPeters, ConstantLFreezesTheWakeAtTheReference) {
+  InflowForcing F;
+  F.CT = 0.006;
+  F.CMx = 1e-4;
+  const double mu = 0.15;
+  const Eigen::Vector3d live = steady(PittPetersInflow(mu, 0.0), F, Eigen::Vector3d(0.03, 0, 0));
+  const PittPetersInflow frozen(mu, 0.0, true, live(0));
+  EXPECT_LT((steady(frozen, F, Eigen::Vector3d(0.03, 0, 0)) - live).norm(), 1e-13);
+
+  const double nu = 0.04;
+  const PittPetersInflow hover(0.0, 0.0, true, nu);
+  F = InflowForcing{};
+  F.CT = 2.0 * nu * nu;
+  Eigen::Vector3d sp(nu + 1e-6, 0, 0), sm(nu - 1e-6, 0, 0), fp, fm;
+  hover.derivative(F, sp.data(), fp.data());
+  hover.derivative(F, sm.data(), fm.data());
+  EXPECT_NEAR(-2e-6 / (fp(0) - fm(0)), (8.0 / (3.0 * kPi)) / (2.0 * nu), 1e-8);
+}
+
 /// Textbook flap blades (REFERENCE section 2, gamma, p, flap only, small angles, no drag)
 /// with Pitt-Peters inflow in hover at collective theta (deg).
 nlohmann::json textbook_pitt_peters(double gamma, double p, double theta_deg) {
@@ -224,6 +246,7 @@ TEST(PittPeters, ForwardFlightTrimAndFloquetConverge) {
   auto job = load_example("soft_inplane_mu03.job.json");
   job["rotor"]["blade"]["dofs"] = {"flap", "lag"};
   job["inflow"] = {{"model", "pitt_peters"}};
+  job["numerics"] = {{"balance_harmonics", 16}};  // fixed H: a fast test (truncation not checked)
   const auto r = run_ok(job);
   ASSERT_EQ(r.at("status"), "ok");
   EXPECT_TRUE(r["trim"]["converged"].get<bool>());

@@ -146,6 +146,7 @@ TEST(PetersHeInflow, ForwardFlightTrimAndFloquetConverge) {
   auto job = load_example("soft_inplane_mu03.job.json");
   job["rotor"]["blade"]["dofs"] = {"flap", "lag"};
   job["inflow"] = {{"model", "peters_he"}, {"harmonics", 2}};
+  job["numerics"] = {{"balance_harmonics", 16}};  // fixed H: a fast test (truncation not checked)
   const auto r = run_ok(job);
   ASSERT_EQ(r.at("status"), "ok");
   EXPECT_NEAR(r["trim"]["CT"].get<double>(), 0.005, 1e-8);
