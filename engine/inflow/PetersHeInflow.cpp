@@ -79,22 +79,49 @@ double PetersHeInflow::shape(int i, double r) const {
   return v;
 }
 
+namespace {
+
+/// cos(m psi), sin(m psi) for m = 0..12 by the angle-addition recurrence, and r^q, q = 0..13.
+struct Harmonics {
+  double c[13], s[13], rq[14];
+  Harmonics(double r, double psi) {
+    c[0] = 1.0;
+    s[0] = 0.0;
+    c[1] = std::cos(psi);
+    s[1] = std::sin(psi);
+    for (int m = 2; m < 13; ++m) {
+      c[m] = c[m - 1] * c[1] - s[m - 1] * s[1];
+      s[m] = s[m - 1] * c[1] + c[m - 1] * s[1];
+    }
+    rq[0] = 1.0;
+    for (int q = 1; q < 14; ++q) rq[q] = rq[q - 1] * r;
+  }
+};
+
+}  // namespace
+
 double PetersHeInflow::lambda(double r, double psi, const double* s) const {
+  const Harmonics h(r, psi);
   double v = lambda_climb_;
   for (int i = 0; i < num_states(); ++i) {
     const WakeTerm& t = terms_[i];
-    const double h = t.m == 0 ? 1.0 : t.sine ? std::sin(t.m * psi) : std::cos(t.m * psi);
-    v += shape(i, r) * h * s[i];
+    double phi = 0.0;
+    for (std::size_t q = t.m; q < poly_[i].size(); q += 2) phi += poly_[i][q] * h.rq[q];
+    v += phi * (t.sine ? h.s[t.m] : h.c[t.m]) * s[i];
   }
   return v;
 }
 
 void PetersHeInflow::add_station(double r, double psi, double lift_dr, InflowForcing& F) const {
+  const Harmonics h(r, psi);
   F.num_tau = num_states();
+  const double w = lift_dr / kPi;
   for (int i = 0; i < num_states(); ++i) {
     const WakeTerm& t = terms_[i];
-    const double h = t.m == 0 ? 0.5 : t.sine ? std::sin(t.m * psi) : std::cos(t.m * psi);
-    F.tau[i] += lift_dr * shape(i, r) * h / kPi;
+    double phi = 0.0;
+    for (std::size_t q = t.m; q < poly_[i].size(); q += 2) phi += poly_[i][q] * h.rq[q];
+    const double g = t.m == 0 ? 0.5 : t.sine ? h.s[t.m] : h.c[t.m];
+    F.tau[i] += w * phi * g;
   }
 }
 
