@@ -37,7 +37,10 @@ int run_job_file(const std::string& path, int threads) {
 
 int validate_file(const std::string& path, const std::string& ref_root, std::uint64_t max_points) {
   const nlohmann::json doc = read_json_file(path);
-  const std::string schema = doc.is_object() ? doc.value("schema", "") : "";
+  const auto member = doc.is_object() ? doc.find("schema") : doc.end();
+  // A non-string "schema" is left to the job validator, which names /schema.
+  const std::string schema =
+      member != doc.end() && member->is_string() ? member->get<std::string>() : "";
   if (schema == "rotorsweep.study/1") {
     // What `run --dry-run` checks: the study, then every point expanded and validated as a
     // job, and every output selector against the result schema of the kinds met.

@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "app/CommandLineChecks.hpp"
 #include "app/Commands.hpp"
 #include "engine/core/SpecError.hpp"
 
@@ -12,6 +13,8 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   rotorsweep::app::add_job_commands(cli, exit_code);
   rotorsweep::app::add_study_commands(cli, exit_code);
+  rotorsweep::app::add_version_flag(cli);
+  if (const int rc = rotorsweep::app::refuse_unknown_command(cli, argc, argv); rc >= 0) return rc;
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

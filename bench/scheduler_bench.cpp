@@ -171,8 +171,8 @@ void BM_CachedRerun10kWholeProcess(benchmark::State& state) {
             {"path":"/label","range":{"start":0,"stop":99,"num":100}}],
     "outputs":{"value":"/value"}})";
   const std::string db = (dir / "cached.sqlite").string();
-  const std::string command = std::string(ROTORSWEEP_EXE) + " run " + study + " --db " + db +
-                              " --progress none > /dev/null 2>&1";
+  const std::string command = "cd " + dir.string() + " && " + std::string(ROTORSWEEP_EXE) +
+                              " run " + study + " --db " + db + " --progress none > /dev/null 2>&1";
   if (std::system(command.c_str()) != 0) state.SkipWithError("first run failed");
   for (auto _ : state) {
     if (std::system(command.c_str()) != 0) state.SkipWithError("cached re-run failed");
@@ -193,8 +193,11 @@ BENCHMARK(BM_CachedRerun10kWholeProcess)
 /// wall time.
 void BM_CachedEngineRerun10kWholeProcess(benchmark::State& state) {
   const auto dir = temp_dir();
-  const std::string base =
-      std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/hover_flap_damping.job.json";
+  // A base "$ref" stays inside the working directory: the example is copied beside the study
+  // and the binary runs there.
+  const std::string base = "hover_flap_damping.job.json";
+  std::filesystem::copy_file(std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/" + base,
+                             dir / base, std::filesystem::copy_options::overwrite_existing);
   const std::string study = (dir / "cached_engine.json").string();
   std::ofstream(study) << R"({"schema":"rotorsweep.study/1","name":"cachedengine10k",
     "base":{"$ref":")" << base
@@ -203,8 +206,8 @@ void BM_CachedEngineRerun10kWholeProcess(benchmark::State& state) {
             {"path":"/rotor/blade/flap_frequency_per_rev","range":{"start":1,"stop":1.198,"num":100}}],
     "outputs":{"flap_sigma":"/damping/modes/label=flap1/sigma"}})";
   const std::string db = (dir / "cached_engine.sqlite").string();
-  const std::string command = std::string(ROTORSWEEP_EXE) + " run " + study + " --db " + db +
-                              " --progress none > /dev/null 2>&1";
+  const std::string command = "cd " + dir.string() + " && " + std::string(ROTORSWEEP_EXE) +
+                              " run " + study + " --db " + db + " --progress none > /dev/null 2>&1";
   if (std::system(command.c_str()) != 0) state.SkipWithError("first run failed");
   double cpu = 0;
   for (auto _ : state) {

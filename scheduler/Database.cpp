@@ -1,11 +1,29 @@
 /// \file Database.cpp
 #include "scheduler/Database.hpp"
 
+#include <chrono>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <thread>
+
+#include "scheduler/Interrupt.hpp"
 
 namespace rotorsweep::sched {
+namespace {
+
+/// SQLite's busy handler: waits in 5 ms steps for a lock held by another connection, up to the
+/// connection's busy timeout, but gives up at once when SIGINT / SIGTERM arrived (a
+/// busy_timeout would ignore Ctrl-C for its whole 30 s).
+extern "C" int wait_while_busy(void* timeout_ms, int calls) {
+  constexpr int kStepMs = 5;
+  if (interrupt_requested()) return 0;
+  if (static_cast<long>(calls) * kStepMs >= *static_cast<const int*>(timeout_ms)) return 0;
+  std::this_thread::sleep_for(std::chrono::milliseconds(kStepMs));
+  return 1;
+}
+
+}  // namespace
 
 Database::Database(const std::string& path, Mode mode, int busy_timeout_ms)
     : path_(path), mode_(mode) {
@@ -18,7 +36,8 @@ Database::Database(const std::string& path, Mode mode, int busy_timeout_ms)
     db_ = nullptr;
     throw std::runtime_error("cannot open database \"" + path + "\": " + message);
   }
-  sqlite3_busy_timeout(db_, busy_timeout_ms);
+  busy_timeout_ms_ = busy_timeout_ms;
+  sqlite3_busy_handler(db_, wait_while_busy, &busy_timeout_ms_);
   sqlite3_extended_result_codes(db_, 1);
   try {
     if (mode == Mode::read_write) {

@@ -42,6 +42,7 @@ class Database {
   sqlite3* db_ = nullptr;
   std::string path_;
   Mode mode_;
+  int busy_timeout_ms_ = 30000;  ///< read by the busy handler (its address is registered)
 };
 
 }  // namespace rotorsweep::sched

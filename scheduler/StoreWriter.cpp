@@ -61,6 +61,11 @@ std::uint64_t StoreWriter::committed() const {
   return committed_records_;
 }
 
+std::uint64_t StoreWriter::committed_not_ok() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return committed_not_ok_;
+}
+
 std::uint64_t StoreWriter::skipped_already_ok() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return skipped_;
@@ -108,6 +113,7 @@ void StoreWriter::loop() {
 
 void StoreWriter::write(std::span<Item> batch) {
   std::uint64_t records = 0;
+  std::uint64_t not_ok = 0;
   std::uint64_t skipped = 0;
   bool ok = true;
   std::exception_ptr failure;
@@ -126,6 +132,7 @@ void StoreWriter::write(std::span<Item> batch) {
         if (auto* record = std::get_if<Record>(&item)) {
           if (!store_.record_job(**record, force_)) ++skipped;
           ++records;
+          if ((*record)->status != "ok") ++not_ok;
         } else {
           std::get<Task>(item).fn(store_);
         }
@@ -161,6 +168,7 @@ void StoreWriter::write(std::span<Item> batch) {
     processed_ += batch.size();
     if (ok) {
       committed_records_ += records;
+      committed_not_ok_ += not_ok;
       skipped_ += skipped;
       ++transactions_;
     }

@@ -50,6 +50,9 @@ class StoreWriter {
   /// Job records committed so far (including ones skipped because already ok).
   std::uint64_t committed() const;
 
+  /// Committed records whose status is not "ok" (failed or timeout).
+  std::uint64_t committed_not_ok() const;
+
   /// Records not written because the job was already stored ok.
   std::uint64_t skipped_already_ok() const;
 
@@ -84,6 +87,7 @@ class StoreWriter {
   std::uint64_t submitted_ = 0;
   std::uint64_t processed_ = 0;  ///< items (records and tasks) taken care of
   std::uint64_t committed_records_ = 0;
+  std::uint64_t committed_not_ok_ = 0;
   std::uint64_t skipped_ = 0;
   std::uint64_t transactions_ = 0;
   std::optional<std::string> error_;

@@ -487,7 +487,27 @@ SweepReport Sweep::run(const Study& study, const std::string& db_path,
   add_cached_failures();
   std::sort(report.failures.begin(), report.failures.end(),
             [](const JobFailure& a, const JobFailure& b) { return a.point < b.point; });
-  if (report.store_error.empty()) {
+  if (!report.store_error.empty()) {
+    // Say what was stored, not what was computed: the rest was thrown away with the failed
+    // transaction, and the workers stopped at the error.
+    report.computed_failed = writer.committed_not_ok();
+    report.computed_ok = writer.committed() - report.computed_failed;
+    RunOutcome outcome;
+    outcome.status = "error";
+    outcome.exit_code = 2;
+    outcome.points = plan.points.size();
+    outcome.cached = plan.cached_ok - (options_.force ? plan.cached_ok : 0);
+    outcome.computed_ok = report.computed_ok;
+    outcome.computed_failed = report.computed_failed;
+    try {  // on a connection of its own: the writer writes nothing after an error
+      Store side = Store::open_for_writing(db_path);
+      side.begin_immediate();
+      side.finish_run(report.run_id, outcome);
+      side.commit();
+    } catch (const std::exception&) {
+      // The run row stays "running"; the store error is reported either way.
+    }
+  } else {
     RunOutcome outcome;
     outcome.status = report.interrupted ? "interrupted" : "completed";
     outcome.exit_code = report.exit_code();

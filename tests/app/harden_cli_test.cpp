@@ -364,3 +364,61 @@ TEST(HardenCli, WalStaysWithinASmallMultipleOfABatch) {
 
 }  // namespace
 }  // namespace rotorsweep::study_test
+
+namespace rotorsweep::study_test {
+namespace {
+
+// Defect 13: SIGINT while `run` waited on a database locked by another process was ignored
+// for up to the 30 s busy timeout.
+TEST(HardenCli, SigintWhileWaitingOnALockedDatabaseEndsAtOnce) {
+  Workdir w;
+  const std::string db = w.path("l.sqlite");
+  const std::string study = w.write("s.json", sleep_study("lock", 2, 0));
+  ASSERT_EQ(w.run({"run", study, "--db", db}).code, 0);
+  sched::Database holder(db, sched::Database::Mode::read_write);
+  holder.exec("BEGIN IMMEDIATE");  // the write lock, held by this process
+  auto child = w.start({"run", study, "--db", db, "--force", "--progress", "none"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));  // it is waiting on the lock
+  const auto t0 = std::chrono::steady_clock::now();
+  child->signal(SIGINT);
+  const int code = child->wait(std::chrono::seconds(40));
+  EXPECT_LT(seconds_since(t0), 2.0);
+  EXPECT_TRUE(code == 130 || code == 2) << code << child->err();
+  holder.exec("ROLLBACK");
+}
+
+}  // namespace
+}  // namespace rotorsweep::study_test
+
+namespace rotorsweep::study_test {
+namespace {
+
+// Defect 7: a run whose writer failed printed "2000 ok" while 802 results were stored, and its
+// run row stayed `running`. Now the summary counts what was stored and the run is `error`.
+TEST(HardenCli, StoreErrorSummaryCountsWhatWasStoredAndMarksTheRunError) {
+  Workdir w;
+  const std::string db = w.path("e.sqlite");
+  ASSERT_EQ(w.run({"run", w.write("a.json", sleep_study("first", 1, 0)), "--db", db}).code, 0);
+  {
+    // A store that refuses results after the 4th (as a full disk would).
+    sched::Database d(db, sched::Database::Mode::read_write);
+    d.exec(
+        "CREATE TRIGGER full BEFORE INSERT ON results WHEN (SELECT count(*) FROM results) "
+        ">= 4 BEGIN SELECT RAISE(ABORT, 'simulated full disk'); END");
+  }
+  const auto r = w.run({"run", w.write("s.json", sleep_study("err", 200, 1)), "--db", db, "-j", "2",
+                        "--progress", "none"});
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_TRUE(contains(r.err + r.out, "simulated full disk")) << r.out << r.err;
+  const std::string stored =
+      scalar(db,
+             "SELECT count(*) FROM results r JOIN jobs j USING(job_id) WHERE "
+             "j.first_run_id = (SELECT max(run_id) FROM runs)");
+  EXPECT_TRUE(contains(r.out, ": " + stored + " ok, 0 failed"))
+      << "stored " << stored << ": " << r.out;
+  EXPECT_EQ(scalar(db, "SELECT status || ' ' || computed_ok FROM runs ORDER BY run_id DESC"),
+            "error " + stored);
+}
+
+}  // namespace
+}  // namespace rotorsweep::study_test

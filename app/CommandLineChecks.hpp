@@ -1,0 +1,17 @@
+#pragma once
+/// \file CommandLineChecks.hpp
+/// Checks of the command line before CLI11 parses it: `--version`, and an unknown command
+/// named as such (CLI11 alone says "A subcommand is required").
+
+#include <CLI/CLI.hpp>
+
+namespace rotorsweep::app {
+
+/// Adds `--version` (prints "rotorsweep <version>", exit 0) to the top-level app.
+void add_version_flag(CLI::App& cli);
+
+/// When the first argument is neither an option nor a registered subcommand, prints
+/// "rotorsweep: unknown command \"x\" (commands: ...)" to stderr and returns 2; otherwise -1.
+int refuse_unknown_command(const CLI::App& cli, int argc, char** argv);
+
+}  // namespace rotorsweep::app
