@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "app/CommandLineChecks.hpp"
 #include "app/Commands.hpp"
 #include "app/PlotCommand.hpp"
 #include "engine/core/SpecError.hpp"
@@ -15,6 +16,8 @@ int main(int argc, char** argv) {
   rotorsweep::app::add_study_commands(cli, exit_code);
   rotorsweep::app::add_distributed_commands(cli, exit_code);
   rotorsweep::app::add_figure_commands(cli, exit_code);  // plot, validate-suite, run --plot
+  rotorsweep::app::add_version_flag(cli);
+  if (const int rc = rotorsweep::app::refuse_unknown_command(cli, argc, argv); rc >= 0) return rc;
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
