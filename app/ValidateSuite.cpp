@@ -32,6 +32,9 @@ struct SuiteArgs {
   std::string out = "results/validation";
   int workers = 0;
   std::string format = "png";
+  /// Confines the studies' base "$ref" ("": the parent of DIR, so that studies/validation/x
+  /// may use ../examples/y wherever the suite is run from).
+  std::string ref_root;
 };
 
 /// One study of the suite and what it gave.
@@ -111,12 +114,16 @@ int validate_suite(const SuiteArgs& args) {
   fs::create_directories(out / "figures");
   const sched::JobKindRegistry kinds = study_job_kinds();
   std::vector<SuiteStudy> suite;
+  std::filesystem::path suite_dir = std::filesystem::absolute(args.dir).lexically_normal();
+  if (suite_dir.filename().empty()) suite_dir = suite_dir.parent_path();  // "dir/"
+  const std::string ref_root =
+      !args.ref_root.empty() ? args.ref_root : suite_dir.parent_path().string();
   for (const std::string& file : files) {
     SuiteStudy s;
     s.file = file;
     std::unique_ptr<sched::Study> study;
     try {
-      study = std::make_unique<sched::Study>(sched::Study::load(file));
+      study = std::make_unique<sched::Study>(sched::Study::load(file, ref_root));
       s.figures = sched::parse_figures(*study, file);
     } catch (const std::exception& e) {
       std::cerr << "rotorsweep: invalid study " << file << ": " << e.what() << "\n";
@@ -334,6 +341,8 @@ void add_figure_commands(CLI::App& cli, int& exit_code) {
                     "figures/, one database per study");
   suite->add_option("-j,--jobs", suite_args->workers, "worker threads (default: the cores)")
       ->check(CLI::Range(1, 1024));
+  suite->add_option("--ref-root", suite_args->ref_root,
+                    "folder the studies' \"$ref\" must stay in (default: the parent of DIR)");
   suite->add_option("--format", suite_args->format, "image format: png (default), svg")
       ->check(CLI::IsMember({"png", "svg"}));
   suite->callback([&exit_code, suite_args] {
