@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 
 #include "scheduler/Shard.hpp"
@@ -55,10 +56,12 @@ TEST(MpiCli, ThreeRanksOnAnEngineStudyEqualTheLocalRun) {
   Workdir w;
   require_mpi(w);
   if (::testing::Test::IsSkipped()) return;
-  const std::string base =
-      std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/soft_inplane_mu03.job.json";
+  // The base is copied beside the study: "$ref" must stay inside the working directory.
+  std::filesystem::copy_file(
+      std::string(ROTORSWEEP_SOURCE_DIR) + "/studies/examples/soft_inplane_mu03.job.json",
+      w.path("soft.job.json"));
   const std::string study = w.write("d.json", R"({"schema":"rotorsweep.study/1","name":"mpi",
-      "base":{"$ref":")" + base + R"("},
+      "base":{"$ref":"soft.job.json"},
       "axes":[{"path":"/condition/advance_ratio","values":[0.1,0.35]},
               {"path":"/aero/apparent_mass","values":[false,true]}],
       "outputs":{"lag1_sigma":"/damping/modes/label=lag1/sigma"}})");
