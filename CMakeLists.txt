@@ -5,7 +5,9 @@ project(rotorsweep VERSION 0.1.0 LANGUAGES CXX)
 # rs-model-2: harmonic balance became the default periodic method (results move ~1e-6).
 # rs-model-3: small_angle is the Ormiston-Hodges second-order model (its loads consistent with
 # its equations), flap_lag_coupling is Ormiston-Hodges' R (springs in series): physics fields change.
-set(ROTORSWEEP_MODEL_VERSION "rs-model-3")
+# rs-model-4: the span integral is split at the reverse-flow boundary (quasi-steady sections in
+# forward flight), phi_s is null, damping modes carry sigma_error: physics fields change.
+set(ROTORSWEEP_MODEL_VERSION "rs-model-4")
 
 option(ROTORSWEEP_TESTS "build the GoogleTest suites" ON)
 option(ROTORSWEEP_BENCH "build the Google Benchmark programs" ON)
