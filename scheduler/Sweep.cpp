@@ -207,6 +207,9 @@ SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
       }
     }
   }
+  // One read transaction for every lookup: without it each lookup opens and closes its own
+  // (a WAL read lock each), a tenth of an all-cached re-run.
+  if (store) store->db().exec("BEGIN");
   for (std::size_t p : distinct) {
     const PointKey& point = plan.points[p];
     std::optional<CachedJob> cached = store ? store->find_job(point.key) : std::nullopt;
@@ -224,6 +227,7 @@ SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
     if (cached) plan.stored.emplace(point.key, std::move(*cached));
     if (run) plan.to_run.push_back(point);
   }
+  if (store) store->db().exec("COMMIT");
   return plan;
 }
 
