@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tests/physics/JobFixture.hpp"
+#include "tests/physics/Rk4Monodromy2.hpp"
 #include "tests/physics/TextbookFlap.hpp"
 
 namespace rotorsweep::test {
@@ -53,26 +54,7 @@ std::array<std::complex<double>, 2> textbook_multipliers(double g, double p, dou
         p * p + (g / 8.0) * (4.0 / 3.0 * mu * std::cos(psi) + mu * mu * std::sin(2.0 * psi));
     return std::array<double, 2>{y[1], -c * y[1] - k * y[0]};
   };
-  const int n = 20000;
-  const double h = 2.0 * kPi / n;
-  double phi[2][2];
-  for (int col = 0; col < 2; ++col) {
-    std::array<double, 2> y{col == 0 ? 1.0 : 0.0, col == 1 ? 1.0 : 0.0};
-    for (int i = 0; i < n; ++i) {
-      const double t = i * h;
-      const auto k1 = f(t, y);
-      const auto k2 = f(t + h / 2, {y[0] + h / 2 * k1[0], y[1] + h / 2 * k1[1]});
-      const auto k3 = f(t + h / 2, {y[0] + h / 2 * k2[0], y[1] + h / 2 * k2[1]});
-      const auto k4 = f(t + h, {y[0] + h * k3[0], y[1] + h * k3[1]});
-      for (int j = 0; j < 2; ++j) y[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
-    }
-    phi[0][col] = y[0];
-    phi[1][col] = y[1];
-  }
-  const double tr = phi[0][0] + phi[1][1];
-  det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
-  const std::complex<double> disc = std::sqrt(std::complex<double>(tr * tr / 4.0 - det));
-  return {tr / 2.0 + disc, tr / 2.0 - disc};
+  return multipliers2(rk4_monodromy2(f, 20000), det);
 }
 
 // Forward flight: the engine's Floquet exponents match the independent integration for mu

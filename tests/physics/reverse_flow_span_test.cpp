@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "tests/physics/JobFixture.hpp"
+#include "tests/physics/Rk4Monodromy2.hpp"
 
 namespace rotorsweep::test {
 namespace {
@@ -46,26 +47,10 @@ std::array<double, 2> reverse_flow_flap_sigmas(double g, double p, double mu, in
     const double stiff = p * p + 0.5 * g * mu * std::cos(psi) * abs_ut_moment(1, a);
     return std::array<double, 2>{y[1], -damp * y[1] - stiff * y[0]};
   };
-  const double h = 2.0 * kPi / steps;
-  double phi[2][2];
-  for (int col = 0; col < 2; ++col) {
-    std::array<double, 2> y{col == 0 ? 1.0 : 0.0, col == 1 ? 1.0 : 0.0};
-    for (int i = 0; i < steps; ++i) {
-      const double t = i * h;
-      const auto k1 = f(t, y);
-      const auto k2 = f(t + h / 2, {y[0] + h / 2 * k1[0], y[1] + h / 2 * k1[1]});
-      const auto k3 = f(t + h / 2, {y[0] + h / 2 * k2[0], y[1] + h / 2 * k2[1]});
-      const auto k4 = f(t + h, {y[0] + h * k3[0], y[1] + h * k3[1]});
-      for (int j = 0; j < 2; ++j) y[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
-    }
-    phi[0][col] = y[0];
-    phi[1][col] = y[1];
-  }
-  const double tr = phi[0][0] + phi[1][1];
-  const double det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
-  const std::complex<double> disc = std::sqrt(std::complex<double>(tr * tr / 4.0 - det));
-  std::array<double, 2> s{std::log(std::abs(tr / 2.0 + disc)) / (2 * kPi),
-                          std::log(std::abs(tr / 2.0 - disc)) / (2 * kPi)};
+  double det = 0.0;
+  const auto lam = multipliers2(rk4_monodromy2(f, steps), det);
+  std::array<double, 2> s{std::log(std::abs(lam[0])) / (2 * kPi),
+                          std::log(std::abs(lam[1])) / (2 * kPi)};
   std::sort(s.begin(), s.end());
   return s;
 }
