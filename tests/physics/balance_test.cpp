@@ -110,6 +110,10 @@ TEST(HarmonicBalance, ResponseHistoriesMatchTimeIntegration) {
   }
   const double estimate = hb.at("trim").at("harmonic_balance").at("aliasing").get<double>();
   EXPECT_GT(estimate, largest);
+  // ... and is not uselessly pessimistic: measured 20 times the difference; a factor 50 still
+  // catches an estimate that no longer measures the aliasing (e.g. one that stays at the
+  // unsplit-span level of 4e-7 rad, 200 times the difference).
+  EXPECT_LT(estimate, 50.0 * largest);
 }
 
 // With smooth coefficients (the textbook flap equation: small angles, no reverse flow) the
