@@ -223,9 +223,11 @@ int RotorModel::blade_pass(const Blade& blade, const Section& sec, const Inflow&
       blade.point(st.r, 0.0, pose, pk);
       const Eigen::Vector3d air(mu * cpsi, -mu * spsi,
                                 -inf.lambda(st.r, psi_m, in.lambda_i, inflow_states));
-      const int ao = layout_.aero_offset(m, static_cast<int>(k));
-      const double* s = x.data() + ao;
-      const int mode = ws.modes[m * stations_.size() + k];
+      // Moving stations (more than the fixed ones) carry neither states nor modes: the section
+      // model has none of either there (moving_stations_).
+      const int ao = layout_.aero > 0 ? layout_.aero_offset(m, static_cast<int>(k)) : 0;
+      const double* s = layout_.aero > 0 ? x.data() + ao : nullptr;
+      const int mode = moving_stations_ ? 0 : ws.modes[m * stations_.size() + k];
       const aero::SectionLoads L = sec.loads(pk, air, st.lifting, s, mode);
       if (layout_.aero > 0) sec.derivative(pk, air, st.lifting, s, mode, xdot.data() + ao);
       f.noalias() += st.weight * (pk.J.transpose() * L.force);
