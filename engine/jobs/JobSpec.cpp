@@ -1,6 +1,7 @@
 #include "engine/jobs/JobSpec.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <string_view>
 
@@ -22,53 +23,60 @@ class Reader {
  public:
   explicit Reader(const json& root) : root_(root) {}
 
-  const json& node(const std::string& ptr) const {
+  const json& node(std::string_view ptr) const {
     const json* v = find(ptr);
-    if (!v) throw SpecError(ptr, "required field is missing");
+    if (!v) throw SpecError(std::string(ptr), "required field is missing");
     return *v;
   }
-  bool has(const std::string& ptr) const { return find(ptr) != nullptr; }
+  bool has(std::string_view ptr) const { return find(ptr) != nullptr; }
 
-  double number(const std::string& ptr, double lo, double hi, bool lo_open = false,
+  double number(std::string_view ptr, double lo, double hi, bool lo_open = false,
                 bool hi_open = false) const {
     const json& v = node(ptr);
-    if (!v.is_number()) throw SpecError(ptr, "expected a number, got " + type_name(v));
+    if (!v.is_number()) throw SpecError(std::string(ptr), "expected a number, got " + type_name(v));
     const double x = v.get<double>();
     if (!std::isfinite(x) || (lo_open ? x <= lo : x < lo) || (hi_open ? x >= hi : x > hi)) {
-      throw SpecError(ptr, "expected a number in " + std::string(lo_open ? "(" : "[") + fmt(lo) +
-                               ", " + fmt(hi) + (hi_open ? ")" : "]") + ", got " + v.dump());
+      throw SpecError(std::string(ptr), "expected a number in " + std::string(lo_open ? "(" : "[") +
+                                            fmt(lo) + ", " + fmt(hi) + (hi_open ? ")" : "]") +
+                                            ", got " + v.dump());
     }
     return x;
   }
-  int integer(const std::string& ptr, int lo, int hi) const {
+  int integer(std::string_view ptr, int lo, int hi) const {
     const json& v = node(ptr);
     if (!v.is_number_integer() &&
         !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>())) {
-      throw SpecError(ptr, "expected an integer, got " + v.dump());
+      throw SpecError(std::string(ptr), "expected an integer, got " + v.dump());
     }
     const double x = v.get<double>();
     if (x < lo || x > hi) {
-      throw SpecError(ptr, "expected an integer in [" + std::to_string(lo) + ", " +
-                               std::to_string(hi) + "], got " + v.dump());
+      throw SpecError(std::string(ptr), "expected an integer in [" + std::to_string(lo) + ", " +
+                                            std::to_string(hi) + "], got " + v.dump());
     }
     return static_cast<int>(x);
   }
-  bool boolean(const std::string& ptr) const {
+  bool boolean(std::string_view ptr) const {
     const json& v = node(ptr);
-    if (!v.is_boolean()) throw SpecError(ptr, "expected true or false, got " + v.dump());
+    if (!v.is_boolean())
+      throw SpecError(std::string(ptr), "expected true or false, got " + v.dump());
     return v.get<bool>();
   }
-  std::string choice(const std::string& ptr, const std::vector<std::string>& allowed) const {
+  std::string choice(std::string_view ptr, std::initializer_list<std::string_view> allowed) const {
     const json& v = node(ptr);
     if (v.is_string()) {
       const std::string& s = v.get_ref<const std::string&>();
-      for (const auto& a : allowed)
+      for (const std::string_view a : allowed)
         if (s == a) return s;
     }
     std::string list;  // the message only: no allocation on the valid path
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    if (!v.is_string()) throw SpecError(ptr, "expected one of " + list + ", got " + v.dump());
-    throw SpecError(ptr, "expected one of " + list + ", got \"" + v.get<std::string>() + "\"");
+    for (const std::string_view a : allowed) {
+      if (!list.empty()) list += ", ";
+      list += a;
+    }
+    if (!v.is_string())
+      throw SpecError(std::string(ptr), "expected one of " + list + ", got " + v.dump());
+    throw SpecError(std::string(ptr),
+                    "expected one of " + list + ", got \"" + v.get<std::string>() + "\"");
   }
 
  private:
