@@ -10,6 +10,7 @@
 #include "scheduler/Sha256.hpp"
 #include "scheduler/SpecDifference.hpp"
 #include "scheduler/StoreError.hpp"
+#include "scheduler/StoreLookupSchema.hpp"
 #include "scheduler/StoreRunLease.hpp"
 #include "scheduler/StoreSchema.hpp"
 #include "scheduler/SystemFacts.hpp"
@@ -458,8 +459,14 @@ std::int64_t Store::build_id(const JobRecord& r) {
 }
 
 std::optional<CachedJob> Store::find_job(const std::string& key) {
-  Statement& st = cached(
-      find_job_, "SELECT status, error, model_version, attempts FROM jobs WHERE job_key = ?");
+  if (!find_job_) {  // a read-only store may predate the lookup index (schema step 6)
+    Statement has_index = db_->prepare(
+        "SELECT 1 FROM sqlite_master WHERE type = 'index' AND name = 'jobs_cache_lookup'");
+    find_job_ = std::make_unique<Statement>(
+        db_->prepare(has_index.step() ? kFindJobSql : kFindJobSqlBeforeVersion6));
+  }
+  Statement& st = *find_job_;
+  st.reset();
   st.bind(1, key);
   if (!st.step()) return std::nullopt;
   CachedJob out;

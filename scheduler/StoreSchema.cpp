@@ -8,6 +8,7 @@
 #include <string>
 
 #include "scheduler/StoreError.hpp"
+#include "scheduler/StoreLookupSchema.hpp"
 #include "scheduler/StoreMergeSchema.hpp"
 #include "scheduler/StoreRunLeaseSchema.hpp"
 
@@ -241,13 +242,14 @@ CREATE TABLE study_history (         -- earlier definitions of a study, oldest f
 CREATE INDEX study_history_by_study ON study_history(study_id, history_id);
 )sql";
 
-constexpr std::array<Migration, 5> kMigrations = {{
+constexpr std::array<Migration, 6> kMigrations = {{
     {1, "initial store: runs, studies, study_points, jobs, results, provenance", kVersion1},
     {2, "build facts once per build: builds, job_provenance, provenance as a view", kVersion2},
     {3, "study history: earlier definitions of a study with the paths that changed", kVersion3},
     {4, "merges of other stores and the conflicting results they found", kStoreSchemaVersion4},
     {5, "the process and lease of each run, and the run status killed", kStoreSchemaVersion5,
      widen_run_status_check},
+    {6, "a covering index for the cache lookup of every planned job", kStoreSchemaVersion6},
 }};
 
 int user_version(Database& db) {

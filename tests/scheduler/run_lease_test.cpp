@@ -120,7 +120,7 @@ TEST(RunLease, Version4StoreMigratesAndAllowsKilledOnly) {
   }
   Store store = Store::open_for_writing(path);
   Database& db = store.db();
-  EXPECT_EQ(text(db, "PRAGMA user_version"), "5");
+  EXPECT_EQ(text(db, "PRAGMA user_version"), std::to_string(latest_store_schema_version()));
   EXPECT_EQ(text(db, "SELECT status || ' ' || (pid IS NULL) FROM runs"), "running 1");
   EXPECT_EQ(reconcile_killed_runs(db, "h"), 0);  // no pid: written before version 5, left alone
   db.exec("UPDATE runs SET status = 'killed'");

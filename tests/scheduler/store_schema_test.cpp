@@ -11,6 +11,7 @@
 #include "TestKinds.hpp"
 #include "scheduler/Database.hpp"
 #include "scheduler/Store.hpp"
+#include "scheduler/StoreLookupSchema.hpp"
 #include "scheduler/StoreSchema.hpp"
 #include "scheduler/Sweep.hpp"
 #include "scheduler/SystemFacts.hpp"
@@ -204,6 +205,39 @@ TEST(SystemFacts, Iso8601Utc) {
   EXPECT_EQ(at(951782400000 + 86400000 + 7), "2000-03-01T00:00:00.007Z");  // after Feb 29
   EXPECT_EQ(at(1781452482123), "2026-06-14T15:54:42.123Z");
   EXPECT_EQ(at(4102444800000), "2100-01-01T00:00:00.000Z");
+}
+
+}  // namespace
+}  // namespace rotorsweep::sched
+
+namespace rotorsweep::sched {
+namespace {
+
+/// The cache lookup of every planned point reads the covering index alone (store schema step
+/// 6): SQLite's own plan for find_job's statement says COVERING INDEX, so the jobs row with its
+/// spec is never read for it.
+TEST(StoreSchema, CacheLookupReadsTheCoveringIndexOnly) {
+  TempDir dir;
+  Store store = Store::open_for_writing(dir.file("lookup_plan.sqlite"));
+  Statement plan = store.db().prepare(std::string("EXPLAIN QUERY PLAN ") + kFindJobSql);
+  ASSERT_TRUE(plan.step());
+  EXPECT_NE(plan.column_text(3).find("COVERING INDEX jobs_cache_lookup"), std::string::npos)
+      << plan.column_text(3);
+  EXPECT_FALSE(store.find_job(std::string(64, 'a')).has_value());
+}
+
+/// A plan reads the store read-only before the writer migrates it: on a version-5 store,
+/// without the index, the lookup still works (through the UNIQUE index of job_key).
+TEST(StoreSchema, CacheLookupWorksOnAStoreBeforeTheIndex) {
+  TempDir dir;
+  const std::string path = dir.file("v5.sqlite");
+  {
+    Database db(path, Database::Mode::read_write);
+    migrate_store(db, 5);
+  }
+  Store store = Store::open_read_only(path);
+  EXPECT_FALSE(store.find_job(std::string(64, 'a')).has_value());
+  EXPECT_EQ(query_int(path, "PRAGMA user_version"), 5);
 }
 
 }  // namespace
