@@ -519,3 +519,38 @@ write("apparent_mass_flap.csv", ["gamma", "sigma", "frequency", "sigma_without"]
 Halfman 5-310; A): (1 + m_a/3) beta'' + (gamma/8) beta' + p^2 beta = 0, m_a = (gamma/2a) pi c/2,
 c = pi 0.07 / 4; sigma_without = -gamma/16 (no apparent mass) for comparison.""", rows)
 print("wrote apparent_mass_flap.csv")
+
+
+# 15. Structural damping of an isolated mode (a linear oscillator x'' + 2 zeta nu x' + nu^2 x = 0;
+#     A): s = -zeta nu +- i nu sqrt(1 - zeta^2). The flap mode of the soft-in-plane blade in vacuo
+#     (flap alone, e = 0.05, nu = 1.125 /rev: the spring is sized to the input frequency).
+rows = []
+nu = 1.125
+for zeta in (0.0, 0.02, 0.05, 0.1, 0.2, 0.3):
+    rows.append((zeta, -zeta * nu, nu * math.sqrt(1.0 - zeta * zeta), zeta))
+write("structural_damping.csv", ["zeta", "sigma", "frequency", "damping_ratio"],
+      """Isolated flap mode with structural damping ratio zeta, in vacuo (the linear oscillator
+x'' + 2 zeta nu x' + nu^2 x = 0; A): sigma = -zeta nu, frequency = nu sqrt(1 - zeta^2), nu = 1.125.""",
+      rows)
+print("wrote structural_damping.csv")
+
+
+# 16. Lag frequency of a coned blade with the flap held (engine/DESIGN.md, exact rigid-body
+#     kinematics; A): springs are sized in the hub plane, so with precone beta_p the lag
+#     stiffness about zeta = 0 loses e S (1 - cos beta_p) + sin^2 beta_p (1 - M (k_m c)^2):
+#     nu^2 = nu_zeta^2 - [e S (1 - cos beta_p) + sin^2 beta_p (1 - M (k_m c)^2)] / I_zeta,
+#     uniform mass: M = 3/(1-e)^2, S = 1.5/(1-e), I_zeta = 1 + M (k_m c)^2, k_m c = 0.25 c,
+#     c = pi sigma / N = pi 0.07 / 4 (the soft-in-plane example), e = 0.05, nu_zeta = 1.3.
+rows = []
+e, nu, kmc = 0.05, 1.3, 0.25 * math.pi * 0.07 / 4.0
+M, S = 3.0 / (1.0 - e) ** 2, 1.5 / (1.0 - e)
+Iz = 1.0 + M * kmc * kmc
+for bp_deg in (0.0, 2.0, 4.0, 6.0, 8.0, 10.0):
+    bp = math.radians(bp_deg)
+    shift = (e * S * (1.0 - math.cos(bp)) + math.sin(bp) ** 2 * (1.0 - M * kmc * kmc)) / Iz
+    rows.append((bp_deg, math.sqrt(nu * nu - shift)))
+write("lag_precone.csv", ["precone_deg", "lag_frequency"],
+      """Lag frequency with the flap held at the precone (engine/DESIGN.md exact kinematics; A):
+nu^2 = nu_zeta^2 - [e S (1 - cos bp) + sin^2 bp (1 - M (k_m c)^2)] / I_zeta, e 0.05, nu_zeta 1.3,
+uniform mass, k_m c = 0.25 pi 0.07 / 4.""", rows)
+print("wrote lag_precone.csv")
