@@ -37,13 +37,13 @@ void JobNormalizer::check_defaulted(const nlohmann::json& defaulted) {
 }
 
 void JobNormalizer::validate(const nlohmann::json& spec) {
-  validate_against_schema(spec, SchemaKind::kJob);
+  schema_validator(SchemaKind::kJob).validate(spec, schema_memo_);
   if (!spec.is_object()) throw SpecError("", "a job must be a JSON object");
   check_defaulted(with_defaults(spec));
 }
 
 nlohmann::json JobNormalizer::normalize(const nlohmann::json& spec) {
-  validate_against_schema(spec, SchemaKind::kJob);
+  schema_validator(SchemaKind::kJob).validate(spec, schema_memo_);
   if (!spec.is_object()) throw SpecError("", "a job must be a JSON object");
   nlohmann::json defaulted = with_defaults(spec);
   check_defaulted(defaulted);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <unordered_set>
 
+#include "engine/jobs/SchemaMemberMemo.hpp"
 #include "engine/structure/RigidBladeParams.hpp"
 
 namespace rotorsweep::jobs {
@@ -15,7 +16,8 @@ namespace rotorsweep::jobs {
 /// spring sizing of a rigid blade (the RigidBlade constructor, which throws SpecError when a
 /// target frequency cannot be met) depends only on the blade's parameters: a spec whose blade
 /// equals one already sized without error is not sized again (up to kMaxRemembered blades;
-/// the memory starts afresh when full). Results are identical to normalize_job().
+/// the memory starts afresh when full). The schema check remembers each top-level member last
+/// seen valid (SchemaMemberMemo). Results are identical to normalize_job().
 /// Not thread-safe: give each planning worker its own.
 class JobNormalizer {
  public:
@@ -33,6 +35,7 @@ class JobNormalizer {
   };
   static constexpr std::size_t kMaxRemembered = 4096;  ///< blades (about 150 bytes each)
   std::unordered_set<structure::RigidBladeParams, BladeHash> sized_;  ///< sized without error
+  SchemaMemberMemo schema_memo_;  ///< members last seen valid against the job schema
 };
 
 }  // namespace rotorsweep::jobs

@@ -16,6 +16,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -231,12 +234,110 @@ struct SchemaValidator::Impl {
   json schema_json;         ///< the schema as JSON (for messages: bounds, enums, names)
   valijson::Schema schema;  ///< the parsed schema (for validation)
 
+  /// An object schema of the property tree, taken apart: `shell` holds its keywords but
+  /// `properties` and `additionalProperties` (type, required, if/then/else, ...), `closed`
+  /// and `names` stand for `additionalProperties: false` (checked here: valijson's
+  /// properties keyword costs about 700 instructions per property even where each subschema
+  /// is `true`), `leaves` has the subschemas of the plain properties (those that are not such
+  /// objects themselves), `children` the object properties. In draft 7 every keyword is a
+  /// conjunct, so a value is valid if and only if it passes the shell, has no member outside
+  /// `names` when closed, its plain members pass the leaves and each object member is valid
+  /// by its child. $refs are inlined (the schema is not recursive; past a depth of 32 the
+  /// tree is not built). Objects with patternProperties or a schema as additionalProperties
+  /// are leaves whole.
+  struct Node {
+    valijson::Schema shell;
+    valijson::Schema leaves;
+    bool closed = false;
+    std::set<std::string, std::less<>> names;
+    std::map<std::string, std::unique_ptr<Node>, std::less<>> children;
+  };
+  /// Built on the first validation with a memo (std::call_once: immutable afterwards, like
+  /// a function-local static), so that a process that validates one document never pays for
+  /// it. Null if the root is not an object schema with properties.
+  mutable std::unique_ptr<Node> tree;
+  mutable std::once_flag tree_once;
+  const Node* decomposed() const {
+    std::call_once(tree_once, [this] {
+      try {
+        if (is_tree_node(schema_json)) {
+          json root = schema_json;
+          root.erase("definitions");
+          tree = build(root, 0);
+        }
+      } catch (const std::exception&) {
+        tree.reset();  // cannot be taken apart: every document takes the full validation
+      }
+    });
+    return tree.get();
+  }
+  static bool valid_by(const Node& node, const json& value, SchemaMemberMemo& memo);
+
+  static void parse_into(const json& doc, valijson::Schema& out) {
+    valijson::SchemaParser parser(valijson::SchemaParser::kDraft7);
+    valijson::adapters::NlohmannJsonAdapter adapter(doc);
+    parser.populateSchema(adapter, out);
+  }
+
+  /// `node` with its local $ref followed (draft 7: keywords beside $ref are ignored).
+  const json& resolve(const json& node, int depth) const {
+    if (depth > 32) throw std::logic_error("schema $refs nest too deep to take apart");
+    if (node.is_object()) {
+      if (const auto ref = node.find("$ref"); ref != node.end() && ref->is_string()) {
+        const std::string target = ref->get<std::string>();
+        if (!starts_with(target, "#")) throw std::logic_error("non-local $ref " + target);
+        return resolve(schema_json.at(json::json_pointer(target.substr(1))), depth + 1);
+      }
+    }
+    return node;
+  }
+  /// `node` with every local $ref replaced by its target (so that it parses alone).
+  json inlined(const json& node, int depth) const {
+    const json& n = resolve(node, depth);
+    if (n.is_object()) {
+      json out = json::object();
+      for (const auto& [key, value] : n.items()) out[key] = inlined(value, depth + 1);
+      return out;
+    }
+    if (n.is_array()) {
+      json out = json::array();
+      for (const auto& value : n) out.push_back(inlined(value, depth + 1));
+      return out;
+    }
+    return n;
+  }
+  static bool is_tree_node(const json& n) {
+    if (!n.is_object() || n.contains("patternProperties")) return false;
+    const auto props = n.find("properties");
+    const auto extra = n.find("additionalProperties");
+    return props != n.end() && props->is_object() && (extra == n.end() || extra->is_boolean());
+  }
+  std::unique_ptr<Node> build(const json& n, int depth) const {
+    auto out = std::make_unique<Node>();
+    json shell_json = json::object();
+    for (const auto& [key, value] : n.items()) {
+      if (key != "properties" && key != "additionalProperties") shell_json[key] = value;
+    }
+    out->closed = n.value("additionalProperties", true) == false;
+    json leaves_json = {{"properties", json::object()}};
+    for (const auto& [name, sub] : n.at("properties").items()) {
+      out->names.insert(name);
+      const json& target = resolve(sub, depth);
+      if (depth < 8 && is_tree_node(target)) {
+        out->children[name] = build(target, depth + 1);
+      } else {
+        leaves_json["properties"][name] = inlined(sub, depth);
+      }
+    }
+    parse_into(inlined(shell_json, depth), out->shell);
+    parse_into(leaves_json, out->leaves);
+    return out;
+  }
+
   explicit Impl(SchemaKind k) : kind(k) {
     try {
       schema_json = json::parse(schema_text(k));
-      valijson::SchemaParser parser(valijson::SchemaParser::kDraft7);
-      valijson::adapters::NlohmannJsonAdapter adapter(schema_json);
-      parser.populateSchema(adapter, schema);
+      parse_into(schema_json, schema);
     } catch (const std::exception& e) {
       throw std::logic_error(std::string("embedded ") + kind_name(k) + " is invalid: " + e.what());
     }
@@ -643,15 +744,54 @@ void SchemaValidator::validate(const json& doc) const {
   throw SpecError(found.front().pointer, message);
 }
 
-void validate_against_schema(const json& doc, SchemaKind kind) {
+namespace {
+
+bool passes(const valijson::Schema& schema, const json& value) {
+  valijson::Validator validator(valijson::Validator::kStrongTypes);
+  const valijson::adapters::NlohmannJsonAdapter target(value);
+  return validator.validate(schema, target, nullptr);
+}
+
+}  // namespace
+
+/// True if `value` is valid by `node` (false: invalid, or not an object, for the full
+/// validation to explain). Plain members are checked all at once against the leaves, except
+/// those the memo has seen valid; object members recursively.
+bool SchemaValidator::Impl::valid_by(const Node& node, const json& value, SchemaMemberMemo& memo) {
+  if (!value.is_object() || !passes(node.shell, value)) return false;
+  json unseen = json::object();
+  for (const auto& [name, member] : value.items()) {
+    if (const auto child = node.children.find(name); child != node.children.end()) {
+      if (!valid_by(*child->second, member, memo.child(name))) return false;
+    } else if (node.closed && node.names.count(name) == 0) {
+      return false;  // additionalProperties: false
+    } else if (!memo.known_valid(name, member)) {
+      unseen[name] = member;
+    }
+  }
+  if (!unseen.empty() && !passes(node.leaves, unseen)) return false;
+  for (auto& [name, member] : unseen.items()) memo.remember(name, std::move(member));
+  return true;
+}
+
+void SchemaValidator::validate(const json& doc, SchemaMemberMemo& memo) const {
+  const Impl::Node* tree = impl_->decomposed();
+  if (tree && Impl::valid_by(*tree, doc, memo)) return;
+  validate(doc);  // invalid: the full validation, for its messages
+}
+
+const SchemaValidator& schema_validator(SchemaKind kind) {
   // Immutable after thread-safe initialisation (see the header): parsed once per process.
   if (kind == SchemaKind::kJob) {
     static const SchemaValidator job_validator(SchemaKind::kJob);
-    job_validator.validate(doc);
-    return;
+    return job_validator;
   }
   static const SchemaValidator result_validator(SchemaKind::kResult);
-  result_validator.validate(doc);
+  return result_validator;
+}
+
+void validate_against_schema(const json& doc, SchemaKind kind) {
+  schema_validator(kind).validate(doc);
 }
 
 }  // namespace rotorsweep::jobs

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/jobs/SchemaMemberMemo.hpp"
+
 namespace rotorsweep::jobs {
 
 /// Which schema a document is checked against.
@@ -29,7 +31,8 @@ struct SchemaViolation {
 /// The text of an embedded schema (as compiled into the library).
 std::string_view schema_text(SchemaKind kind);
 
-/// A parsed schema, ready to validate documents. Immutable after construction, so one object
+/// A parsed schema, ready to validate documents. Immutable after construction (but for the
+/// decomposed schema of validate(doc, memo), built once under std::call_once), so one object
 /// may be shared by any number of threads (each call builds its own valijson::Validator,
 /// whose regex cache is the only mutable part of a validation).
 class SchemaValidator {
@@ -54,6 +57,13 @@ class SchemaValidator {
   /// up to four further violations, one per line. Returns normally if `doc` is valid.
   void validate(const nlohmann::json& doc) const;
 
+  /// validate(doc), faster for a stream of similar documents: an object is valid if and only
+  /// if it passes the root's own keywords (required, additionalProperties, if/then/else: the
+  /// schema with every property's subschema replaced by `true`) and each member passes its
+  /// property's subschema, so a member equal to the one `memo` last saw valid is not
+  /// validated again. Anything that fails takes validate(doc), so errors are the same.
+  void validate(const nlohmann::json& doc, SchemaMemberMemo& memo) const;
+
  private:
   struct Impl;
   std::unique_ptr<const Impl> impl_;
@@ -66,5 +76,8 @@ class SchemaValidator {
 /// the initialisation of a function-local static is thread-safe) and immutable afterwards, so
 /// that the schema is parsed once per process. No mutable static state.
 void validate_against_schema(const nlohmann::json& doc, SchemaKind kind);
+
+/// The process's validator of `kind` (the one validate_against_schema uses).
+const SchemaValidator& schema_validator(SchemaKind kind);
 
 }  // namespace rotorsweep::jobs
