@@ -18,6 +18,7 @@ PACKAGES=(
   clang libclang-rt-14-dev libomp-dev
   ccache
   libopenmpi-dev openmpi-bin
+  slurm-wlm munge  # scripts/local-slurm.sh: the one-node cluster of the Slurm tests (issue 13)
 )
 
 missing=()
