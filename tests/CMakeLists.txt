@@ -33,3 +33,10 @@ if(RS_CLANGXX AND EXISTS "${rs_fuzzer_runtime}" AND NOT ROTORSWEEP_FUZZ)
                                    ${CMAKE_SOURCE_DIR}/build-fuzz 5)  # the build of make fuzz
   set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 1500 LABELS fuzz)
 endif()
+
+# Slurm on a real one-node cluster (issue 13): scripts/local-slurm.sh starts munged, slurmctld
+# and slurmd in a temporary directory; the test FAILS where Slurm cannot start (run as root
+# with slurm-wlm and munge installed; `ctest -LE slurm` leaves it out).
+add_test(NAME slurm_cluster COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_cluster_test.sh
+                                    $<TARGET_FILE:rotorsweep> ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_cluster PROPERTIES TIMEOUT 300 LABELS slurm)
