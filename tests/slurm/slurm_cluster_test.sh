@@ -111,7 +111,7 @@ mkdir -p "$W/kill" && cd "$W/kill" || fail "cd"
 values=$(seq -s, 0 31)
 cat >kill.json <<EOF
 {"schema":"rotorsweep.study/1","name":"kill",
- "base":{"schema":"rotorsweep.testjob/1","sleep_ms":250},
+ "base":{"schema":"rotorsweep.testjob/1","sleep_ms":500},
  "axes":[{"path":"/x","values":[$values]}],
  "outputs":{"value":"/value"}}
 EOF
@@ -123,7 +123,7 @@ echo "$sub"
 grep -q "in 4 of 4 shards" <<<"$sub" || fail "the sleep study should fill 4 of 4 shards: $sub"
 array=$(submitted_id 1 "$sub")
 merge=$(submitted_id 2 "$sub")
-# Task 2 takes about 2 s (8 jobs of 250 ms at -j 1); cancel it while it runs.
+# Task 2 takes about 2.5 s (5 jobs of 500 ms at -j 1); cancel it while it runs.
 t0=$SECONDS
 until [ "$(squeue -h -j "${array}_2" -o %T 2>/dev/null)" = RUNNING ]; do
   [ $((SECONDS - t0)) -lt "$TIMEOUT" ] ||
