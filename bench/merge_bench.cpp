@@ -2,7 +2,8 @@
 /// `rotorsweep merge` cost: results per second merged into a fresh main store (target >=
 /// 50,000/s), for shards of the trivial test job kind (about 300 bytes of result) as the
 /// number and size of shards grow, and for engine-sized results (about 1.5 kB). Each shard
-/// holds its own keys, one run and one build, as a `run --shard K/N` leaves it. Counters:
+/// holds one key range of a study, one run and one build, as `run --shard K/N` leaves it (or,
+/// for comparison, keys spread over the whole key space). Counters:
 /// results_per_s (wall), results_per_cpu_s, first_shard_ms and last_shard_ms (the merge of
 /// the first and of the last shard: how the cost moves as the main store grows).
 
@@ -15,6 +16,7 @@
 #include "bench/BenchUtil.hpp"
 #include "scheduler/JobKey.hpp"
 #include "scheduler/Sha256.hpp"
+#include "scheduler/Shard.hpp"
 #include "scheduler/Store.hpp"
 #include "scheduler/StoreMerge.hpp"
 #include "scheduler/StoreWriter.hpp"
@@ -24,6 +26,7 @@ namespace {
 using rotorsweep::bench::process_cpu_seconds;
 using rotorsweep::bench::temp_dir;
 using rotorsweep::sched::JobRecord;
+using rotorsweep::sched::shard_of;
 using rotorsweep::sched::Store;
 using rotorsweep::sched::StoreWriter;
 
@@ -75,9 +78,23 @@ JobRecord make_record(int shard, std::int64_t i, bool engine_sized, std::int64_t
   return r;
 }
 
-/// Writes `shards` stores of `per_shard` results each under `dir`; returns their paths.
+/// Writes `shards` stores of about `per_shard` results each under `dir`; returns their paths.
+/// As `run --shard K/N` leaves them (`as_shards`): the shards * per_shard jobs of one study
+/// split by shard_of (contiguous key ranges, sizes binomial around per_shard); otherwise
+/// stores of unrelated keys (each its own jobs, as stores computed apart and merged later).
 std::vector<std::string> make_shards(const std::filesystem::path& dir, int shards,
-                                     std::int64_t per_shard, bool engine_sized) {
+                                     std::int64_t per_shard, bool engine_sized, bool as_shards) {
+  std::vector<std::vector<JobRecord>> parts(static_cast<std::size_t>(shards));
+  for (int s = 0; s < shards; ++s) {
+    for (std::int64_t i = 0; i < per_shard; ++i) {
+      JobRecord r = as_shards ? make_record(0, s * per_shard + i, engine_sized, 0)
+                              : make_record(s, i, engine_sized, 0);
+      const std::uint32_t part = as_shards ? shard_of(r.key, static_cast<std::uint32_t>(shards))
+                                           : static_cast<std::uint32_t>(s);
+      r.host = "node" + std::to_string(part);
+      parts[part].push_back(std::move(r));
+    }
+  }
   std::vector<std::string> paths;
   for (int s = 0; s < shards; ++s) {
     const std::string path = (dir / ("shard" + std::to_string(s) + ".sqlite")).string();
@@ -91,8 +108,9 @@ std::vector<std::string> make_shards(const std::filesystem::path& dir, int shard
       run.host = "node" + std::to_string(s);
       run_id = store.insert_run(run);
     });
-    for (std::int64_t i = 0; i < per_shard; ++i) {
-      writer.submit(make_record(s, i, engine_sized, run_id));
+    for (JobRecord& r : parts[static_cast<std::size_t>(s)]) {
+      r.run_id = run_id;
+      writer.submit(std::move(r));
     }
     writer.stop();
     paths.push_back(path);
@@ -105,7 +123,9 @@ void merge_benchmark(benchmark::State& state, bool engine_sized) {
   const int shards = static_cast<int>(state.range(0));
   const std::int64_t per_shard = state.range(1);
   const auto dir = temp_dir();
-  const std::vector<std::string> paths = make_shards(dir, shards, per_shard, engine_sized);
+  const bool as_shards = state.range(2) != 0;
+  const std::vector<std::string> paths =
+      make_shards(dir, shards, per_shard, engine_sized, as_shards);
   int k = 0;
   double cpu = 0;
   double wall = 0;
@@ -128,7 +148,7 @@ void merge_benchmark(benchmark::State& state, bool engine_sized) {
     std::filesystem::remove(main_db);
   }
   std::filesystem::remove_all(dir);
-  const double total = static_cast<double>(state.iterations() * shards * per_shard);
+  const double total = static_cast<double>(state.iterations() * shards * per_shard);  // exact
   state.SetItemsProcessed(static_cast<std::int64_t>(total));
   state.counters["results_per_s"] = total / wall;
   state.counters["results_per_cpu_s"] = total / cpu;
@@ -139,18 +159,21 @@ void merge_benchmark(benchmark::State& state, bool engine_sized) {
 void BM_MergeTrivial(benchmark::State& state) { merge_benchmark(state, false); }
 void BM_MergeEngineSized(benchmark::State& state) { merge_benchmark(state, true); }
 
-// 64 shards as their size grows, and a growing number of shards of one size.
+// Third argument: 1 = shards of one study as `run --shard K/N` makes them (key ranges), 0 =
+// stores of unrelated keys (every store's keys spread over the whole index). 64 shards as
+// their size grows, a growing number of shards of one size, and 64 x 4000 both ways.
 BENCHMARK(BM_MergeTrivial)
-    ->Args({64, 250})
-    ->Args({64, 1000})
-    ->Args({64, 4000})
-    ->Args({4, 4000})
-    ->Args({16, 4000})
+    ->Args({64, 250, 1})
+    ->Args({64, 1000, 1})
+    ->Args({64, 4000, 1})
+    ->Args({64, 4000, 0})
+    ->Args({4, 4000, 1})
+    ->Args({16, 4000, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);
 BENCHMARK(BM_MergeEngineSized)
-    ->Args({8, 8000})
+    ->Args({8, 8000, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);

@@ -58,7 +58,10 @@ std::uint32_t shard_of(std::string_view key, std::uint32_t count) {
     if (d < 0) throw std::invalid_argument("shard_of: not a job key: " + std::string(key));
     v = (v << 4) | static_cast<std::uint64_t>(d);
   }
-  return static_cast<std::uint32_t>(v % count);
+  // Part = floor(v32 * count / 2^32) for the leading 32 bits v32: parts are contiguous key
+  // ranges (a shard's keys are neighbours in every key index, so merging it touches few
+  // index pages); count <= 10^6 < 2^20 keeps the product below 2^52.
+  return static_cast<std::uint32_t>(((v >> 32) * count) >> 32);
 }
 
 std::string to_string(const Shard& shard) {

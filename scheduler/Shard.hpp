@@ -20,8 +20,11 @@ struct Shard {
 /// "--shard K/N: ..." naming what is wrong.
 Shard parse_shard(std::string_view text);
 
-/// The part of a job key: the key's first 16 hex digits as an unsigned 64-bit integer, modulo
-/// `count` (SHA-256 digits are uniform, so parts are even to within sampling noise). Throws
+/// The part of a job key: its key range. The key's first 8 hex digits as an unsigned 32-bit
+/// integer v give part floor(v * count / 2^32), so part k holds the keys from k/count to
+/// (k+1)/count of the key space (SHA-256 digits are uniform, so parts are even to within
+/// sampling noise), and a part's keys are contiguous in the stores' job_key indexes: a merge
+/// of shards inserts each shard into one stretch of the index instead of all over it. Throws
 /// std::invalid_argument for a key that does not start with 16 hex digits, or count 0.
 std::uint32_t shard_of(std::string_view key, std::uint32_t count);
 

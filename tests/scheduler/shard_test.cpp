@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <set>
 
 #include "TestKinds.hpp"
@@ -32,7 +33,10 @@ std::set<std::string> stored_keys(const std::string& db) {
 
 std::string values(int n) {
   std::string out;
-  for (int i = 0; i < n; ++i) out += (i ? "," : "") + std::to_string(i);
+  for (int i = 0; i < n; ++i) {  // no temporary: GCC 12 warns a false -Wrestrict on one
+    if (i) out += ',';
+    out += std::to_string(i);
+  }
   return out;
 }
 
@@ -65,12 +69,28 @@ TEST(Shard, ParsesKOfNAndNamesWhatIsWrong) {
   EXPECT_THROW(shard_of("xyz", 4), std::invalid_argument);
 }
 
-TEST(Shard, PartOfAKeyIsItsLeadingDigitsModuloN) {
-  // 0x0000000000000007 = 7: part 7 mod N, whatever follows the 16 digits.
-  const std::string key = "0000000000000007" + std::string(48, 'f');
-  EXPECT_EQ(shard_of(key, 4), 3u);
-  EXPECT_EQ(shard_of(key, 7), 0u);
-  EXPECT_EQ(shard_of("ffffffffffffffff", 10), 18446744073709551615ull % 10);
+TEST(Shard, PartOfAKeyIsTheRangeOfItsLeadingDigits) {
+  // Part floor(v * N / 2^32) of the leading 32 bits v (exact values, Shard.hpp), whatever
+  // follows the first 16 digits: the parts are contiguous key ranges in key order.
+  EXPECT_EQ(shard_of("0000000000000007" + std::string(48, 'f'), 4), 0u);
+  EXPECT_EQ(shard_of("3fffffffffffffff", 4), 0u);  // 2^30 - 1: just below a quarter
+  EXPECT_EQ(shard_of("4000000000000000", 4), 1u);  // 2^30: a quarter
+  EXPECT_EQ(shard_of("bfffffff00000000", 4), 2u);
+  EXPECT_EQ(shard_of("c000000000000000", 4), 3u);
+  EXPECT_EQ(shard_of("ffffffffffffffff", 10), 9u);
+  EXPECT_EQ(shard_of("ffffffffffffffff", 1000000), 999999u);
+  EXPECT_EQ(shard_of("80000000ffffffff", 7), 3u);  // floor(2^31 * 7 / 2^32) = 3
+  for (std::uint32_t n : {1u, 3u, 64u, 1000u}) {   // monotone in the key
+    std::uint32_t last = 0;
+    for (std::uint64_t v = 0; v < (std::uint64_t{1} << 32); v += 0x1000001) {
+      char hex[17];
+      std::snprintf(hex, sizeof hex, "%08llx00000000", static_cast<unsigned long long>(v));
+      const std::uint32_t part = shard_of(hex, n);
+      EXPECT_GE(part, last);
+      EXPECT_LT(part, n);
+      last = part;
+    }
+  }
 }
 
 TEST(Shard, PartsAreDisjointAndTheirUnionIsThePlan) {
