@@ -46,7 +46,15 @@ stop_pid_file() {
 }
 
 do_stop() {
-  # slurmd first: it would otherwise keep retrying a controller that is gone.
+  # Jobs still queued or running first (a test that failed half-way): their steps would
+  # outlive slurmd. Then slurmd: it would otherwise keep retrying a controller that is gone.
+  if [ -s "$DIR/run/slurmctld.pid" ] && kill -0 "$(cat "$DIR/run/slurmctld.pid")" 2>/dev/null; then
+    SLURM_CONF="$DIR/slurm.conf" timeout 10 scancel --user="$(id -un)" >/dev/null 2>&1 || true
+    for _ in $(seq 50); do
+      [ -n "$(SLURM_CONF="$DIR/slurm.conf" timeout 5 squeue -h -o %i 2>/dev/null)" ] || break
+      sleep 0.2
+    done
+  fi
   stop_pid_file "$DIR/run/slurmd.pid"
   stop_pid_file "$DIR/run/slurmctld.pid"
   stop_pid_file "$DIR/run/munged.pid"
