@@ -165,4 +165,79 @@ std::vector<FixedFrameMode> MultibladeCoordinates::modes(const Eigen::MatrixXd& 
   return out;
 }
 
+FixedFrameLabel MultibladeCoordinates::fixed_frame_label(const StabilityMode& m) const {
+  if (m.eigenvector.size() != n_)
+    throw std::invalid_argument("fixed_frame_label: eigenvector of the wrong size");
+  const double omega_R = m.frequency_per_rev;
+  std::string family;
+  double best_part = -1.0;
+  for (const auto& [k, v] : m.participation)
+    if (v > best_part) {
+      best_part = v;
+      family = k;
+    }
+  const Eigen::VectorXcd z = transform(0.0).partialPivLu().solve(m.eigenvector);
+  // Rotor-level (inflow) mode: the largest rotor-level coordinate names it.
+  int best = -1;
+  double best_amp = -1.0;
+  for (int c = 0; c < n_; ++c) {
+    if (columns_[c].kind != kRotorLevel || dof_[c] != family) continue;
+    const double a = std::norm(z(c) / scale_[c]);
+    if (a > best_amp) {
+      best_amp = a;
+      best = c;
+    }
+  }
+  if (best >= 0) {
+    const std::string& name = names_[best];
+    const auto dot = name.find('.');
+    return {"inflow_" + (dot == std::string::npos ? name : name.substr(dot + 1)), omega_R};
+  }
+  // Blade mode: the coordinate kind (|kind|) of the family with the largest amplitude.
+  std::map<int, double> amplitude;
+  for (int c = 0; c < n_; ++c)
+    if (columns_[c].kind != kRotorLevel && dof_[c] == family)
+      amplitude[std::abs(columns_[c].kind)] += std::norm(z(c) / scale_[c]);
+  int kind = 0;
+  best_amp = -1.0;
+  for (const auto& [k, a] : amplitude)
+    if (a > best_amp) {
+      best_amp = a;
+      kind = k;
+    }
+  if (family.empty() || amplitude.empty()) return {"mode", omega_R};
+  if (kind == 0) return {family + "_collective", omega_R};
+  if (kind == N_) return {family + "_differential", omega_R};
+  // Blade waves e^{+i h psi_k} (plus) and e^{-i h psi_k} (minus), summed over the family's
+  // local states.
+  double plus = 0.0, minus = 0.0;
+  for (int c = 0; c < n_; ++c) {
+    if (columns_[c].kind != kind || dof_[c] != family) continue;
+    for (int d = 0; d < n_; ++d) {
+      if (columns_[d].kind != -kind || columns_[d].local != columns_[c].local) continue;
+      const std::complex<double> cc = z(c) / scale_[c], ss = z(d) / scale_[d];
+      const std::complex<double> i(0.0, 1.0);
+      plus += std::norm(0.5 * (cc - i * ss));
+      minus += std::norm(0.5 * (cc + i * ss));
+    }
+  }
+  const std::string harmonic = kind >= 2 ? "_cyclic" + std::to_string(kind) : "";
+  if (std::abs(plus - minus) <= 1e-9 * (plus + minus))
+    return {family + (kind >= 2 ? harmonic : std::string("_cyclic")), std::abs(omega_R - kind)};
+  if (minus > plus) return {family + harmonic + "_progressive", omega_R + kind};
+  return {family + harmonic + "_regressive", std::abs(omega_R - kind)};
+}
+
+std::vector<FixedFrameLabel> fixed_frame_labels(const std::vector<StabilityMode>& modes,
+                                                const std::vector<StateInfo>& states) {
+  int N = 0;
+  for (const auto& s : states) N = std::max(N, s.blade + 1);
+  if (N < 2) return {};
+  const MultibladeCoordinates mbc(states);
+  std::vector<FixedFrameLabel> out;
+  out.reserve(modes.size());
+  for (const auto& m : modes) out.push_back(mbc.fixed_frame_label(m));
+  return out;
+}
+
 }  // namespace rotorsweep::analysis

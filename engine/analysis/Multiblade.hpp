@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/analysis/StabilityMode.hpp"
 #include "engine/core/OdeSystem.hpp"
 
 namespace rotorsweep::analysis {
@@ -33,6 +34,12 @@ struct FixedFrameMode {
   std::complex<double> exponent;  ///< sigma + i omega_F, per rev, omega_F >= 0
   std::string label;
   Eigen::VectorXcd vector;  ///< fixed-frame coordinates
+};
+
+/// The fixed-frame name and frequency of a rotating-frame Floquet mode.
+struct FixedFrameLabel {
+  std::string label;               ///< "lag_regressive", "flap_collective", "inflow_nu0", ...
+  double frequency_per_rev = 0.0;  ///< fixed-frame frequency omega_F >= 0, per rev
 };
 
 class MultibladeCoordinates {
@@ -58,6 +65,20 @@ class MultibladeCoordinates {
   std::string label(const Eigen::VectorXcd& z, const Eigen::VectorXd& share, double omega_F) const;
   /// The eigenvalues of A_F (one of each conjugate pair, omega_F >= 0) with their labels.
   std::vector<FixedFrameMode> modes(const Eigen::MatrixXd& A_F) const;
+  /// The fixed-frame label and frequency of a rotating-frame Floquet mode m (eigenvector at
+  /// psi = 0, exponent sigma + i omega_R with the ambiguity resolved, participation by dof):
+  /// z = T(0)^-1 v; the dof is m's dominant family; among that dof's coordinates the kind
+  /// (collective, harmonic h, differential) with the largest scaled amplitude |z_c / scale_c|^2
+  /// decides. A cyclic eigenvector splits into blade waves e^{+i h psi_k} (amplitude
+  /// (c - i s) / 2) and e^{-i h psi_k} ((c + i s) / 2): z(psi) = e^{s_F psi} z_0 with
+  /// s_R = s_F + i h for the first, s_R = s_F - i h for the second. So a dominant e^{-i h psi_k}
+  /// wave is "<dof>_progressive" with omega_F = omega_R + h and a dominant e^{+i h psi_k} wave
+  /// "<dof>_regressive" with omega_F = |omega_R - h| (the labels of modes(); "_cyclic<h>" for
+  /// h >= 2 precedes them); equal waves (a real mode) give "<dof>_cyclic" with |omega_R - h|.
+  /// Collective, differential and inflow (rotor-level) modes keep omega_F = omega_R. Exact for
+  /// a time-invariant fixed-frame system (isotropic rotor in hover); in forward flight the
+  /// label of the dominant fixed-frame content at psi = 0.
+  FixedFrameLabel fixed_frame_label(const StabilityMode& m) const;
 
  private:
   /// Coordinate kinds: 0 collective, n > 0 cosine n, -n sine n, N (even N) differential,
@@ -77,5 +98,10 @@ class MultibladeCoordinates {
   double coefficient(int kind, double psi_k) const;
   double coefficient_rate(int kind, double psi_k) const;
 };
+
+/// The fixed-frame labels of Floquet modes (MultibladeCoordinates::fixed_frame_label), one per
+/// mode, when `states` hold two or more simulated blades; empty otherwise.
+std::vector<FixedFrameLabel> fixed_frame_labels(const std::vector<StabilityMode>& modes,
+                                                const std::vector<StateInfo>& states);
 
 }  // namespace rotorsweep::analysis

@@ -10,6 +10,7 @@
 #include "engine/analysis/Floquet.hpp"
 #include "engine/analysis/FloquetAccuracy.hpp"
 #include "engine/analysis/Harmonics.hpp"
+#include "engine/analysis/Multiblade.hpp"
 #include "engine/analysis/PeriodicSolver.hpp"
 #include "engine/analysis/SampledMonodromy.hpp"
 #include "engine/analysis/TrigInterpolant.hpp"
@@ -53,8 +54,9 @@ json harmonics_json(const std::vector<double>& samples, int n, double scale = 1.
   return {{"mean", h.steady}, {"cos", h.cosine}, {"sin", h.sine}};
 }
 
-json modes_json(const FloquetResult& r) {
+json modes_json(const FloquetResult& r, const std::vector<StateInfo>& states) {
   json modes = json::array();
+  const auto fixed = analysis::fixed_frame_labels(r.modes, states);  // N-blade only
   for (const auto& m : r.modes) {
     json part = json::object();
     for (const auto& [k, v] : m.participation) part[k] = v;
@@ -66,6 +68,11 @@ json modes_json(const FloquetResult& r) {
                      {"multiplier_re", m.multiplier.real()},
                      {"multiplier_im", m.multiplier.imag()},
                      {"participation", part}});
+    if (!fixed.empty()) {
+      const auto& f = fixed[modes.size() - 1];
+      modes.back()["fixed_frame"] = {{"label", f.label},
+                                     {"frequency_per_rev", f.frequency_per_rev}};
+    }
   }
   return modes;
 }
@@ -295,7 +302,7 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, const Budget& budget,
     }
     summary.absorb(r.summary);
     out["damping"] = {{"method", eigen ? "eigen" : "floquet"},
-                      {"modes", modes_json(r)},
+                      {"modes", modes_json(r, model.states())},
                       {"determinant", r.determinant}};
   }
   return out;

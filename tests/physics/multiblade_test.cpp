@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <complex>
+#include <map>
 #include <numbers>
 
 #include "engine/core/Units.hpp"
@@ -124,6 +125,73 @@ TEST(Multiblade, HoverFixedFrameEigenvaluesAreTheFloquetExponents) {
       labelled += m.label == l;
   }
   EXPECT_EQ(labelled, 4) << all;
+}
+
+// Validation of the fixed-frame labels of the result (damping.modes[].fixed_frame): 4 flap-lag
+// textbook blades (soft in-plane, lag 0.7/rev) in hover with Pitt-Peters inflow. The isotropic
+// rotor's fixed-frame matrix A_F is time-invariant, so each Floquet mode is an eigenvalue of
+// A_F with the fixed-frame frequency omega_F (Johnson, Rotorcraft Aeromechanics, 15.4;
+// Hohenemser & Yin 1972): the result's label and omega_F (from the rotating-frame Floquet
+// eigenvector and exponent) must equal those of A_F's eigenvector and eigenvalue, computed
+// independently here, to the Floquet accuracy. The relations omega_F = omega_R + 1
+// (progressive), |omega_R - 1| (regressive) are those of the uncoupled blades of
+// ThreeUncoupledBladesShiftByOnePerRev; the soft-in-plane lag_regressive is 1 - omega_lag.
+TEST(Multiblade, HoverFloquetModesCarryTheirFixedFrameLabels) {
+  auto job = textbook_flap_job(6.0, 1.1, 0.0);
+  job["rotor"]["blade"]["dofs"] = {"flap", "lag"};
+  job["rotor"]["blade"]["lag_frequency_per_rev"] = 0.7;
+  job["inflow"] = {{"model", "pitt_peters"}};
+  job["aero"]["stations"] = 8;
+  job["trim"]["controls_deg"]["theta0"] = 8.0;
+  job["numerics"] = {{"stability_method", "floquet"}};
+  const auto r = run_ok(job);
+  ASSERT_EQ(r.at("status"), "ok");
+  const HoverRotor h(job);
+  ASSERT_EQ(h.model.size(), 4 * 4 + 3);
+  const analysis::MultibladeCoordinates mbc(h.model.states());
+  const auto fixed = mbc.modes(mbc.fixed_frame_matrix(h.jacobian(0.0), 0.0));
+  std::map<std::string, int> seen;
+  for (const auto& m : r["damping"]["modes"]) {
+    ASSERT_TRUE(m.contains("fixed_frame")) << m.dump();
+    const std::string label = m["fixed_frame"]["label"];
+    const double omega_F = m["fixed_frame"]["frequency_per_rev"];
+    const double sigma = m["sigma"];
+    // The eigenvalue of A_F nearest the result's fixed-frame exponent, and its label. The
+    // two cyclic inflow modes have |nu_c| = |nu_s| by symmetry, so only "inflow_" is compared.
+    const std::complex<double> sF(sigma, omega_F);
+    const analysis::FixedFrameMode* near = nullptr;
+    for (const auto& f : fixed)
+      if (!near || std::abs(f.exponent - sF) < std::abs(near->exponent - sF)) near = &f;
+    ASSERT_NE(near, nullptr);
+    EXPECT_LT(std::abs(near->exponent - sF), 1e-6) << label << " " << sF;
+    if (label.rfind("inflow_", 0) == 0)
+      EXPECT_EQ(near->label.rfind("inflow_", 0), 0u) << near->label;
+    else
+      EXPECT_EQ(near->label, label) << sF;
+    ++seen[label];
+    const double omega_R = m["frequency_per_rev"];
+    if (label == "lag_regressive") {
+      EXPECT_NEAR(omega_F, 1.0 - omega_R, 1e-12);
+    }
+    if (label == "flap_progressive") {
+      EXPECT_NEAR(omega_F, omega_R + 1.0, 1e-12);
+    }
+  }
+  for (const char* l :
+       {"flap_collective", "flap_progressive", "flap_regressive", "flap_differential",
+        "lag_collective", "lag_progressive", "lag_regressive", "lag_differential"})
+    EXPECT_EQ(seen[l], 1) << l;
+  int inflow = 0;
+  for (const auto& [l, n] : seen) inflow += l.rfind("inflow_", 0) == 0 ? n : 0;
+  int inflow_F = 0;
+  for (const auto& f : fixed) inflow_F += f.label.rfind("inflow_", 0) == 0;
+  EXPECT_EQ(inflow, inflow_F);
+  EXPECT_GE(inflow, 2);  // nu0 and the cyclic inflow
+  // Soft in-plane: the regressive lag mode is below 1/rev in the fixed frame, near 1 - 0.7.
+  for (const auto& m : r["damping"]["modes"])
+    if (m["fixed_frame"]["label"] == "lag_regressive") {
+      EXPECT_NEAR(m["fixed_frame"]["frequency_per_rev"].get<double>(), 0.3, 0.05);
+    }
 }
 
 }  // namespace
