@@ -6,6 +6,7 @@
 
 #include "engine/core/SpecError.hpp"
 #include "engine/core/Units.hpp"
+#include "engine/jobs/BladeOverrides.hpp"
 #include "engine/jobs/ElasticBladeJob.hpp"
 #include "engine/jobs/JobDefaults.hpp"
 #include "engine/structure/BladeKinematics.hpp"
@@ -252,6 +253,7 @@ JobSpec parse_defaulted_job_spec(const json& j) {
   b.damping_flap = r.number("/rotor/blade/damping/flap", 0, 1);
   b.damping_lag = r.number("/rotor/blade/damping/lag", 0, 1);
   b.damping_torsion = r.number("/rotor/blade/damping/torsion", 0, 1);
+  ro.blade_overrides = parse_blade_overrides(j, ro.blades, ro.elastic);
 
   ro.airfoil.ac_offset = r.number("/rotor/blade/ac_offset_chord", -0.5, 0.5);
   ro.airfoil.lift_slope = r.number("/rotor/airfoil/lift_slope", 0, 10, true);
@@ -409,6 +411,9 @@ JobSpec parse_defaulted_job_spec(const json& j) {
   n.truncation_tolerance = r.number("/numerics/truncation_tolerance", 0, 1e-3, true);
   const auto sb = r.choice("/numerics/simulated_blades", {"auto", "one", "all"});
   n.simulated_blades = sb == "auto" ? 0 : sb == "one" ? 1 : -1;
+  if (n.simulated_blades == 1 && !s.rotor.blade_overrides.empty())
+    throw SpecError("/numerics/simulated_blades",
+                    "rotor.blade_overrides need every blade simulated: give \"all\" or \"auto\"");
   if (n.stability == StabilityMethod::kEigen && c.advance_ratio > 0) {
     throw SpecError("/numerics/stability_method",
                     "eigen needs constant coefficients (advance_ratio 0); use floquet or auto");
@@ -437,6 +442,8 @@ rotor::RotorConfig rotor_config(const JobSpec& s) {
                        s.inflow.kind == inflow::InflowKind::kPetersHe;
   const int sb = s.numerics.simulated_blades;
   c.simulated_blades = sb < 0 || (sb == 0 && dynamic) ? c.blades : 1;
+  c.blade_overrides = s.rotor.blade_overrides;  // dissimilar blades: every blade simulated
+  if (!c.blade_overrides.empty()) c.simulated_blades = c.blades;
   // constant_L freezes the wake matrices at the momentum inflow of the thrust target.
   c.inflow.reference_CT = s.condition.has_CT ? s.condition.CT : 0.0;
   return c;

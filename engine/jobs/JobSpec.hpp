@@ -8,6 +8,7 @@
 
 #include "engine/aero/AeroParams.hpp"
 #include "engine/inflow/InflowParams.hpp"
+#include "engine/rotor/BladeOverride.hpp"
 #include "engine/rotor/RotorConfig.hpp"
 #include "engine/structure/ElasticBladeParams.hpp"
 #include "engine/structure/RigidBladeParams.hpp"
@@ -29,6 +30,7 @@ struct RotorSpec {
   bool elastic = false;                         ///< rotor.blade.model "elastic"
   structure::ElasticBladeParams elastic_blade;  ///< its definition (when elastic)
   aero::AirfoilParams airfoil;
+  std::vector<rotor::BladeOverride> blade_overrides;  ///< rotor.blade_overrides (N-blade path)
 };
 
 /// Flight condition.

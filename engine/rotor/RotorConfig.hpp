@@ -7,6 +7,7 @@
 #include "engine/aero/AeroParams.hpp"
 #include "engine/aero/RelayParams.hpp"
 #include "engine/inflow/InflowParams.hpp"
+#include "engine/rotor/BladeOverride.hpp"
 #include "engine/structure/ElasticBladeParams.hpp"
 #include "engine/structure/RigidBladeParams.hpp"
 
@@ -42,6 +43,8 @@ struct RotorConfig {
   /// periodic steady state with algebraic inflow); N: every blade, for multi-blade
   /// analyses and dynamic inflow shared by the blades.
   int simulated_blades = 1;
+  /// Per-blade changes of the rigid blade and the Lock number (simulated_blades == blades).
+  std::vector<BladeOverride> blade_overrides;
   /// Verification models (built from C++ only, never from a job): tau > 0 replaces
   /// quasi-steady strip theory by aero::LaggedQuasiSteady (one state per station) and the
   /// inflow by inflow::LaggedMomentumInflow (one shared state), each with that time

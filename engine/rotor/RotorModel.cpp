@@ -72,6 +72,16 @@ RotorModel::RotorModel(const RotorConfig& config)
   const int S = config_.simulated_blades;
   if (S != 1 && S != config_.blades)
     throw std::invalid_argument("simulated_blades must be 1 or the number of blades");
+  if (!config_.blade_overrides.empty() && (S != config_.blades || config_.elastic))
+    throw std::invalid_argument("blade_overrides need every (rigid) blade simulated");
+  for (int m = 0; m < S; ++m) {
+    RotorConfig cm = config_;
+    cm.blade = overridden_blade(config_.blade, config_.blade_overrides, m);
+    cm.lock_number = overridden_lock_number(config_.lock_number, config_.blade_overrides, m);
+    const bool same = cm.blade == config_.blade && cm.lock_number == config_.lock_number;
+    blades_.push_back(same ? blade_ : structure::BladeModel(structure::RigidBlade(cm.blade)));
+    sections_.push_back(same ? section_ : make_section(cm));
+  }
   layout_.blades = S;
   layout_.dofs = structure::num_dofs(blade_);
   layout_.stations = static_cast<int>(stations_.size());
@@ -293,13 +303,15 @@ void RotorModel::inflow_pass(const Inflow& inf, const Eigen::VectorXd& x,
 int RotorModel::all_blades(double psi, const Eigen::VectorXd& x, const RotorInputs& in,
                            Eigen::VectorXd& xdot, std::vector<BladeContribution>& c,
                            RotorWorkspace& ws) const {
-  return std::visit(
-      [&](const auto& blade, const auto& sec, const auto& inf) {
-        for (int m = 0; m < layout_.blades; ++m)
-          if (blade_pass(blade, sec, inf, psi, m, x, in, xdot, c[m], ws, false) != 0) return 1;
-        return 0;
-      },
-      blade_, section_, inflow_);
+  for (int m = 0; m < layout_.blades; ++m) {
+    const int rc = std::visit(
+        [&](const auto& blade, const auto& sec, const auto& inf) {
+          return blade_pass(blade, sec, inf, psi, m, x, in, xdot, c[m], ws, false);
+        },
+        blades_[m], sections_[m], inflow_);
+    if (rc != 0) return 1;
+  }
+  return 0;
 }
 
 void RotorModel::inflow_derivative(const Eigen::VectorXd& x,
@@ -401,7 +413,7 @@ BladeLoads RotorModel::blade_loads(double psi, const Eigen::VectorXd& x, const R
       [&](const auto& blade, const auto& sec, const auto& inf) {
         blade_pass(blade, sec, inf, psi, m, x, in, xdot, c, ws, true);
       },
-      blade_, section_, inflow_);
+      blades_[m], sections_[m], inflow_);
   const DofVec qdd = xdot.segment(off + d, d);
   std::visit(
       [&](const auto& blade) {
@@ -436,7 +448,7 @@ BladeLoads RotorModel::blade_loads(double psi, const Eigen::VectorXd& x, const R
         if constexpr (requires { blade.tip_twist(q); }) out.phi = blade.tip_twist(q);
         out.pitch = ang.a(2);
       },
-      blade_);
+      blades_[m]);
   return out;
 }
 
@@ -448,9 +460,9 @@ Eigen::VectorXd RotorModel::initial_state(const RotorInputs& in, double lambda_i
   if (std::holds_alternative<inflow::PetersHeModel>(inflow_))
     x(layout_.inflow_offset()) = lambda_i / std::sqrt(3.0);
   if (layout_.aero > 0) {
-    std::visit(
-        [&](const auto& blade, const auto& sec, const auto& inf) {
-          for (int m = 0; m < layout_.blades; ++m) {
+    for (int m = 0; m < layout_.blades; ++m) {
+      std::visit(
+          [&](const auto& blade, const auto& sec, const auto& inf) {
             const int d = layout_.dofs;
             const DofVec q = x.segment(layout_.blade_offset(m), d);
             const DofVec qd = DofVec::Zero(d);
@@ -466,9 +478,9 @@ Eigen::VectorXd RotorModel::initial_state(const RotorInputs& in, double lambda_i
               sec.steady_state(pk, air, stations_[k].lifting,
                                x.data() + layout_.aero_offset(m, static_cast<int>(k)));
             }
-          }
-        },
-        blade_, section_, inflow_);
+          },
+          blades_[m], sections_[m], inflow_);
+    }
   }
   return x;
 }

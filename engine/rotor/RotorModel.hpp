@@ -146,6 +146,10 @@ class RotorModel {
   RotorConfig config_;
   structure::BladeModel blade_;
   aero::SectionModel section_;
+  /// Per simulated blade: its structure and section model (copies of blade_ and section_
+  /// unless config.blade_overrides change them).
+  std::vector<structure::BladeModel> blades_;
+  std::vector<aero::SectionModel> sections_;
   inflow::InflowModel inflow_;
   inflow::AlgebraicInflow momentum_;
   std::vector<Station> stations_;  ///< fixed stations (section states live there)

@@ -33,7 +33,7 @@ void RotorModel::for_each_station(double psi, int m, const Eigen::VectorXd& x,
           f(sec, static_cast<int>(k), pk, air, st.lifting, s);
         }
       },
-      blade_, section_, inflow_);
+      blades_[m], sections_[m], inflow_);
 }
 
 int RotorModel::event_direction(int i) const {
