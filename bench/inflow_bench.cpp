@@ -48,19 +48,21 @@ void BM_PetersHeInflowRhs(benchmark::State& state) {
 BENCHMARK(BM_PetersHeInflowRhs)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 /// The seed-000 soft-in-plane rotor, rigid flap-lag blades, wind-tunnel trim at mu = 0.3,
-/// Floquet damping, with inflow model `model` (peters_he: M = 4, 15 states).
-nlohmann::json flap_lag_job(const std::string& model) {
+/// Floquet damping, with inflow model `model` (peters_he: M = 4, 15 states); `harmonics` > 0
+/// fixes the harmonic balance's H (0: adaptive, the default).
+nlohmann::json flap_lag_job(const std::string& model, int harmonics = 0) {
   std::ifstream in(std::string(ROTORSWEEP_SOURCE_DIR) +
                    "/studies/examples/soft_inplane_mu03.job.json");
   nlohmann::json job = nlohmann::json::parse(in);
   job["rotor"]["blade"]["dofs"] = {"flap", "lag"};
   job["inflow"] = {{"model", model}};
   if (model == "peters_he") job["inflow"]["harmonics"] = 4;
+  if (harmonics > 0) job["numerics"]["balance_harmonics"] = harmonics;
   return job;
 }
 
-void BM_FlapLagTrimFloquet(benchmark::State& state, const std::string& model) {
-  const nlohmann::json job = flap_lag_job(model);
+void BM_FlapLagTrimFloquet(benchmark::State& state, const std::string& model, int harmonics) {
+  const nlohmann::json job = flap_lag_job(model, harmonics);
   jobs::RunOptions opt;
   opt.omp_threads = 1;
   for (auto _ : state) {
@@ -72,11 +74,15 @@ void BM_FlapLagTrimFloquet(benchmark::State& state, const std::string& model) {
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK_CAPTURE(BM_FlapLagTrimFloquet, peters_he_15, std::string("peters_he"))
+BENCHMARK_CAPTURE(BM_FlapLagTrimFloquet, peters_he_15, std::string("peters_he"), 0)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FlapLagTrimFloquet, pitt_peters, std::string("pitt_peters"))
+// The adaptive balance doubles H to 64 there (truncation estimate 1.4e-7 at H = 32 against the
+// default 1e-7 rad); at H = 32 the exponents agree with H = 64 to 1e-7 (INFLOW.md section 7).
+BENCHMARK_CAPTURE(BM_FlapLagTrimFloquet, peters_he_15_H32, std::string("peters_he"), 32)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FlapLagTrimFloquet, uniform, std::string("uniform"))
+BENCHMARK_CAPTURE(BM_FlapLagTrimFloquet, pitt_peters, std::string("pitt_peters"), 0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlapLagTrimFloquet, uniform, std::string("uniform"), 0)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
