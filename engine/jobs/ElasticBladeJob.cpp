@@ -24,11 +24,12 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 const std::string kBlade = "/rotor/blade";
 
 /// One object of rotor.blade (stiffness or inertia): each field a number or, with "r", an
-/// array of one value per radius; linear between radii, constant beyond.
+/// array of one value per radius; linear between radii, constant beyond. Radii are given in
+/// units of `length` (1: over R; SI: R in m, the radii in m).
 class Distribution {
  public:
   Distribution(const json& blade, const std::string& key, const std::vector<std::string>& fields,
-               const std::vector<double>& lower, const std::vector<bool>& open)
+               const std::vector<double>& lower, const std::vector<bool>& open, double length = 1.0)
       : ptr_(kBlade + "/" + key) {
     const auto it = blade.find(key);
     if (it == blade.end()) return;
@@ -40,8 +41,10 @@ class Distribution {
       for (size_t i = 0; i < r->size(); ++i) {
         const std::string p = ptr_ + "/r/" + std::to_string(i);
         if (!(*r)[i].is_number()) throw SpecError(p, "expected a number");
-        const double x = (*r)[i].get<double>();
-        if (!(x >= 0.0 && x <= 1.0)) throw SpecError(p, "expected a radius in [0, 1]");
+        const double x = (*r)[i].get<double>() / length;
+        if (!(x >= 0.0 && x <= 1.0))
+          throw SpecError(p, length == 1.0 ? "expected a radius in [0, 1]"
+                                           : "expected a radius in [0, rotor.radius_m] (m)");
         if (i > 0 && !(x > r_.back())) throw SpecError(p, "radii must be increasing");
         r_.push_back(x);
       }
@@ -77,6 +80,18 @@ class Distribution {
     }
   }
   const std::vector<double>& radii() const { return r_; }
+  /// The values given for `field` (empty when absent).
+  std::vector<double> values(const std::string& field) const {
+    for (const auto& [k, v] : values_)
+      if (k == field) return v;
+    return {};
+  }
+  /// Multiplies the values of `field` by `factor` (SI to nondimensional).
+  void scale(const std::string& field, double factor) {
+    for (auto& [k, v] : values_)
+      if (k == field)
+        for (double& x : v) x *= factor;
+  }
   /// The field at radius x, or `fallback` when the job does not give it.
   double at(const std::string& field, double x, double fallback) const {
     for (const auto& [k, v] : values_) {
@@ -107,6 +122,51 @@ double number_or(const json& o, const std::string& key, const std::string& ptr, 
   return x;
 }
 
+/// The dimensional references of an SI blade (blade.units "SI").
+struct SiReference {
+  double radius = 1.0;  ///< R, m
+  double omega = 1.0;   ///< Omega, rad/s
+};
+
+/// R from rotor.radius_m and Omega from rotor.rpm or rotor.tip_speed_mps / R (both given:
+/// they must agree within 1 %).
+SiReference si_reference(const json& rotor) {
+  const std::string u = kBlade + "/units";
+  auto positive = [&](const char* key) {
+    const auto it = rotor.find(key);
+    if (it == rotor.end()) return 0.0;
+    if (!it->is_number() || !(it->get<double>() > 0.0) || !std::isfinite(it->get<double>()))
+      throw SpecError(std::string("/rotor/") + key, "expected a number > 0");
+    return it->get<double>();
+  };
+  SiReference ref;
+  ref.radius = positive("radius_m");
+  if (ref.radius == 0.0) throw SpecError(u, "SI units need rotor.radius_m");
+  const double rpm = positive("rpm"), tip = positive("tip_speed_mps");
+  if (rpm == 0.0 && tip == 0.0)
+    throw SpecError(u, "SI units need the rotor speed: rotor.rpm or rotor.tip_speed_mps");
+  ref.omega = rpm > 0.0 ? rpm * 2.0 * std::numbers::pi / 60.0 : tip / ref.radius;
+  if (rpm > 0.0 && tip > 0.0 && std::abs(tip / ref.radius / ref.omega - 1.0) > 0.01)
+    throw SpecError("/rotor/tip_speed_mps",
+                    "disagrees with rotor.rpm and rotor.radius_m by more "
+                    "than 1 %");
+  return ref;
+}
+
+/// SI stiffness and inertia to nondimensional (BeamSection.hpp): stiffnesses over m0 Omega^2
+/// R^4 (EA over m0 Omega^2 R^2), mass over m0, lengths over R; m0 the mass per length at the
+/// first radius of inertia.mass (a uniform blade: its mass).
+void nondimensionalize(Distribution& stiff, Distribution& inert, const SiReference& ref) {
+  const auto mass = inert.values("mass");
+  if (mass.empty())
+    throw SpecError(kBlade + "/inertia/mass", "SI units need the mass per length (kg/m)");
+  const double m0 = mass.front(), R = ref.radius, W2 = ref.omega * ref.omega;
+  for (const char* f : {"EI_flap", "EI_lag", "GJ"}) stiff.scale(f, 1.0 / (m0 * W2 * R * R * R * R));
+  stiff.scale("EA", 1.0 / (m0 * W2 * R * R));
+  inert.scale("mass", 1.0 / m0);
+  for (const char* f : {"km1", "km2", "kA", "cg_offset", "tension_offset"}) inert.scale(f, 1.0 / R);
+}
+
 /// The elastic blade's fields of a job, each checked on its own (no beam built, no sizing).
 struct ElasticFields {
   structure::ElasticBladeParams params;
@@ -121,11 +181,21 @@ ElasticFields read_fields(const json& job) {
   auto& beam = out.beam;
   const double inf = std::numeric_limits<double>::infinity();
 
-  const Distribution stiff(blade, "stiffness", {"EI_flap", "EI_lag", "GJ", "EA"}, {0, 0, 0, 0},
-                           {true, true, true, true});
-  const Distribution inert(blade, "inertia",
-                           {"mass", "km1", "km2", "kA", "cg_offset", "tension_offset"},
-                           {0, 0, 0, 0, -inf, -inf}, {true, false, true, false, false, false});
+  bool si = false;
+  if (const auto it = blade.find("units"); it != blade.end()) {
+    if (*it == "SI") {
+      si = true;
+    } else if (*it != "nondimensional") {
+      throw SpecError(kBlade + "/units", "expected one of nondimensional, SI");
+    }
+  }
+  const SiReference ref = si ? si_reference(rotor) : SiReference{};
+  Distribution stiff(blade, "stiffness", {"EI_flap", "EI_lag", "GJ", "EA"}, {0, 0, 0, 0},
+                     {true, true, true, true}, ref.radius);
+  Distribution inert(blade, "inertia", {"mass", "km1", "km2", "kA", "cg_offset", "tension_offset"},
+                     {0, 0, 0, 0, -inf, -inf}, {true, false, true, false, false, false},
+                     ref.radius);
+  if (si) nondimensionalize(stiff, inert, ref);
   std::vector<double> r = stiff.radii();
   r.insert(r.end(), inert.radii().begin(), inert.radii().end());
   std::sort(r.begin(), r.end());
@@ -169,15 +239,41 @@ ElasticFields read_fields(const json& job) {
   if (const auto t = job.find("trim"); t != job.end() && t->contains("controls_deg"))
     beam.pitch = kDeg * number_or(t->at("controls_deg"), "theta0", "/trim/controls_deg/theta0", 0.0,
                                   -90, 90);
+  if (const auto it = blade.find("modes_pitch"); it != blade.end()) {
+    const std::string p = kBlade + "/modes_pitch";
+    if (it->is_number()) {
+      beam.pitch = kDeg * number_or(blade, "modes_pitch", p, 0.0, -90, 90);
+      out.modes_at_trim = false;
+    } else if (*it != "trim") {
+      throw SpecError(p, "expected \"trim\" or a collective pitch in degrees");
+    }
+  }
   beam.elements = 10;
   if (const auto it = blade.find("elements"); it != blade.end()) {
     if (!it->is_number_integer() || it->get<int>() < 1 || it->get<int>() > 50)
       throw SpecError(kBlade + "/elements", "expected an integer in [1, 50]");
     beam.elements = it->get<int>();
   }
-  if (const auto it = blade.find("modes"); it != blade.end()) {
+  if (const auto it = blade.find("modes"); it != blade.end() && it->is_object()) {
+    out.modes = 0;
+    for (auto f = it->begin(); f != it->end(); ++f) {
+      const std::string p = kBlade + "/modes/" + f.key();
+      int field = -1;
+      for (int k = 0; k < 4; ++k)
+        if (f.key() == structure::field_name(structure::BeamField(k))) field = k;
+      if (field < 0) throw SpecError(p, "unknown family (flap, lag, torsion, axial)");
+      if (!f->is_number_integer() || f->get<int>() < 0 || f->get<int>() > 20)
+        throw SpecError(p, "expected an integer in [0, 20]");
+      out.family_modes[field] = f->get<int>();
+      out.modes += f->get<int>();
+    }
+    if (out.modes < 1 || out.modes > 20)
+      throw SpecError(kBlade + "/modes",
+                      "expected 1 to 20 modes in all, got " + std::to_string(out.modes));
+  } else if (it != blade.end()) {
     if (!it->is_number_integer() || it->get<int>() < 1 || it->get<int>() > 20)
-      throw SpecError(kBlade + "/modes", "expected an integer in [1, 20]");
+      throw SpecError(kBlade + "/modes",
+                      "expected an integer in [1, 20] or an object of counts per family");
     out.modes = it->get<int>();
   }
   if (const auto it = blade.find("damping"); it != blade.end() && it->contains("modes"))
@@ -206,12 +302,17 @@ structure::ElasticBladeParams parse_elastic_blade(const json& job) {
   // Check the beam as defined (errors name the stiffness and inertia fields) before sizing.
   { const structure::BeamFiniteElements check(f.params.beam); }
   structure::meet_target_frequencies(f.params.beam, f.targets);
+  // Per-family counts the beam cannot give are spec errors naming the family.
+  if (f.params.per_family())
+    (void)structure::beam_modes(structure::BeamFiniteElements(f.params.beam),
+                                f.params.family_modes);
   return f.params;
 }
 
 json elastic_modes_json(const structure::ElasticBladeParams& blade) {
   const structure::BeamFiniteElements fe(blade.beam);
-  const auto modes = structure::beam_modes(fe, blade.modes);
+  const auto modes = blade.per_family() ? structure::beam_modes(fe, blade.family_modes)
+                                        : structure::beam_modes(fe, blade.modes);
   constexpr int kStations = 21;
   const double root = blade.beam.root;
   json out = json::array();

@@ -299,7 +299,8 @@ JobSpec parse_defaulted_job_spec(const json& j) {
   // engine exactly when it is for the schema (tests/schema/bounds_test.cpp).
   if (r.has("/inflow/harmonics")) s.inflow.harmonics = r.integer("/inflow/harmonics", 0, 12);
   if (r.has("/rotor/blade/elements")) r.integer("/rotor/blade/elements", 1, 50);
-  if (r.has("/rotor/blade/modes")) r.integer("/rotor/blade/modes", 1, 20);
+  if (r.has("/rotor/blade/modes") && !r.node("/rotor/blade/modes").is_object())
+    r.integer("/rotor/blade/modes", 1, 20);  // per family: ElasticBladeJob checks it
   for (const char* p : {"/rotor/radius_m", "/rotor/tip_speed_mps", "/rotor/rpm"})
     if (r.has(p)) r.number(p, 0, 1e300, true);
   if (r.has("/section")) {  // the section analysis's motion: bounds only, and a warning

@@ -18,6 +18,7 @@
 #include "engine/core/SpecError.hpp"
 #include "engine/core/Units.hpp"
 #include "engine/jobs/ElasticBladeJob.hpp"
+#include "engine/jobs/ElasticModesTrim.hpp"
 #include "engine/jobs/InflowJson.hpp"
 #include "engine/jobs/JobDefaults.hpp"
 #include "engine/jobs/JobSpec.hpp"
@@ -217,8 +218,6 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, const Budget& budget,
     return out;
   }
 
-  const auto shared_model = std::make_shared<const rotor::RotorModel>(cfg);
-  const rotor::RotorModel& model = *shared_model;
   rotor::TrimProblem problem;
   problem.wind_tunnel = s.trim.type == TrimType::kWindTunnel;
   problem.CT_target = s.condition.CT;
@@ -243,9 +242,14 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, const Budget& budget,
   topt.truncation_tolerance = s.numerics.truncation_tolerance;
   topt.balance_oversampling = s.numerics.balance_oversampling;
   topt.aliasing_tolerance = s.numerics.aliasing_tolerance;
-  const rotor::TrimSolution trim = rotor::trim_rotor(model, problem, guess, topt);
+  // An elastic blade's modes at the trimmed collective (ElasticModesTrim.hpp); else one trim.
+  const ElasticModesTrim trimmed = trim_with_elastic_modes(cfg, problem, guess, topt);
+  const auto shared_model = trimmed.model;
+  const rotor::RotorModel& model = *shared_model;
+  const rotor::TrimSolution& trim = trimmed.trim;
   summary = trim.summary;
   out["trim"] = trim_json(s, trim);
+  if (s.rotor.elastic) out["trim"]["elastic_modes"] = elastic_modes_trim_json(trimmed);
   if (model.layout().inflow > 0) {  // inflow states: the orbit carries the induced inflow
     out["trim"]["lambda_mean"] = mean_inflow_ratio(s, trim, model);
     out["inflow"] = inflow_json(s, trim, model);

@@ -34,4 +34,22 @@ std::vector<BeamMode> beam_modes(const BeamFiniteElements& beam, int count) {
   return out;
 }
 
+std::vector<BeamMode> beam_modes(const BeamFiniteElements& beam, const ModeCounts& counts) {
+  std::vector<BeamMode> all = beam_modes(beam, 0);
+  std::vector<BeamMode> out;
+  ModeCounts kept{0, 0, 0, 0};
+  for (auto& m : all)
+    if (kept[int(m.family)] < counts[int(m.family)]) {
+      ++kept[int(m.family)];
+      out.push_back(std::move(m));
+    }
+  for (int f = 0; f < 4; ++f)
+    if (kept[f] < counts[f])
+      throw SpecError(std::string("/rotor/blade/modes/") + field_name(BeamField(f)),
+                      "the beam has " + std::to_string(kept[f]) + " " + field_name(BeamField(f)) +
+                          " modes, " + std::to_string(counts[f]) +
+                          " requested (more elements give more)");
+  return out;
+}
+
 }  // namespace rotorsweep::structure

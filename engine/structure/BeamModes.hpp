@@ -25,4 +25,12 @@ struct BeamMode {
 /// labelled with the family of its largest kinetic-energy share and numbered within it.
 std::vector<BeamMode> beam_modes(const BeamFiniteElements& beam, int count);
 
+/// Modes kept per family, indexed by BeamField (axial, lag, flap, torsion).
+using ModeCounts = std::array<int, 4>;
+
+/// The lowest counts[f] modes of each family f (the labelling above over all the beam's
+/// modes), in ascending frequency. Throws SpecError at /rotor/blade/modes/<family> when the
+/// beam has fewer modes of that family.
+std::vector<BeamMode> beam_modes(const BeamFiniteElements& beam, const ModeCounts& counts);
+
 }  // namespace rotorsweep::structure

@@ -51,7 +51,8 @@ ElasticBlade::ElasticBlade(const ElasticBladeParams& params) : params_(params), 
   if (params.modes > nfree)
     throw SpecError("/rotor/blade/modes",
                     "more modes than the beam's " + std::to_string(nfree) + " free dofs");
-  modes_ = beam_modes(beam_, params.modes);
+  modes_ = params.per_family() ? beam_modes(beam_, params.family_modes)
+                               : beam_modes(beam_, params.modes);
   n_ = int(modes_.size());
   const BeamParams& bp = params.beam;
   const double root = bp.root, L = 1.0 - root;

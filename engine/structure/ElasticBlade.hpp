@@ -4,10 +4,11 @@
 /// (BeamFiniteElements.hpp) reduced to their lowest rotating coupled modes (BeamModes.hpp),
 /// with the moderate-deflection nonlinear terms of ELASTIC.md.
 ///
-/// Coordinates q: the amplitudes of the lowest N modes computed once at the parameters'
-/// pitch (the job's collective), each shape scaled so that its largest deflection component
-/// over the span (u, lag -v, w over R; twist phi in rad) is +1. Names are the modes' labels
-/// (flap1, lag1, torsion1, ...), families their kinetic-energy family.
+/// Coordinates q: the amplitudes of N modes (the lowest, or the lowest per family) computed
+/// at the parameters' pitch (the trimmed collective: jobs/ElasticModesTrim.hpp), each shape scaled
+/// so that its largest deflection component over the span (u, lag -v, w over R; twist phi in rad)
+/// is +1. Names are the modes' labels (flap1, lag1, torsion1, ...), families their kinetic-energy
+/// family.
 ///
 /// Equations (nondimensional with Omega, masses over I_beta / R^2, I_beta = int m (r - e)^2
 /// dr from the root e, so that the Lock number keeps its meaning):

@@ -519,3 +519,18 @@ write("apparent_mass_flap.csv", ["gamma", "sigma", "frequency", "sigma_without"]
 Halfman 5-310; A): (1 + m_a/3) beta'' + (gamma/8) beta' + p^2 beta = 0, m_a = (gamma/2a) pi c/2,
 c = pi 0.07 / 4; sigma_without = -gamma/16 (no apparent mass) for comparison.""", rows)
 print("wrote apparent_mass_flap.csv")
+
+
+# 15. The Wright et al. cantilever of section 11 in SI units, swept in rotor speed (the fan plot
+#     of a dimensional blade): R 5 m, m 10 kg/m, EI_flap 62500 N m^2, so sqrt(EI / (m R^4)) =
+#     sqrt(10) rad/s and lambda = Omega / sqrt(10); rpm = 60 Omega / (2 pi) at lambda = 2, 4, 12,
+#     per-rev frequency = table value / lambda (REFERENCE.md section 3, trust B).
+si_rows = []
+for l, v in wright.items():
+    rpm = 60.0 * l * math.sqrt(62500.0 / (10.0 * 5.0 ** 4)) / (2.0 * math.pi)
+    si_rows.append((rpm, float(l)) + tuple(w / l for w in v))
+write("wright_rotating_cantilever_si.csv", ["rpm", "lambda", "flap1", "flap2", "flap3"],
+      """Wright et al. 1982 rotating uniform cantilever, flapwise (REFERENCE.md section 3, trust B), as
+an SI blade (R 5 m, 10 kg/m, EI_flap 62500 N m^2) at the rotor speeds where lambda^2 = m Omega^2
+R^4 / EI = 4, 16, 144: per-rev frequency = table value / lambda.""", si_rows)
+print("wrote wright_rotating_cantilever_si.csv")
