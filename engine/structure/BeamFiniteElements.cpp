@@ -285,9 +285,11 @@ void BeamFiniteElements::assemble() {
   if (hinged && p.lag_hinge) spring(2, p.lag_hinge_spring);
   if (hinged && p.flap_hinge) spring(4, p.flap_hinge_spring);
   if (std::isfinite(p.control_stiffness)) spring(5, p.control_stiffness);
-  // Symmetric to roundoff by construction; make it exact for the eigensolver.
-  M_ = 0.5 * (M_ + M_.transpose()).eval();
-  K_ = 0.5 * (K_ + K_.transpose()).eval();
+  // Symmetric to roundoff by construction; make it exact for the eigensolver (in place: no
+  // temporaries of the full matrices).
+  for (Eigen::MatrixXd* A : {&M_, &K_})
+    for (int j = 0; j < n; ++j)
+      for (int i = j + 1; i < n; ++i) (*A)(i, j) = (*A)(j, i) = 0.5 * ((*A)(i, j) + (*A)(j, i));
 }
 
 Eigen::Matrix<double, 6, 1> BeamFiniteElements::deflection(const Eigen::VectorXd& x_free,
