@@ -39,13 +39,14 @@ ElasticModesTrim trim_with_elastic_modes(rotor::RotorConfig config,
 nlohmann::json elastic_modes_trim_json(const ElasticModesTrim& trimmed) {
   const auto& blade = std::get<structure::ElasticBlade>(trimmed.model->blade());
   constexpr double kToDeg = 180.0 / std::numbers::pi;
-  nlohmann::json freq = nlohmann::json::object();
-  for (const auto& m : blade.modes()) freq[m.label] = m.frequency;
+  nlohmann::json modes = nlohmann::json::array();
+  for (const auto& m : blade.modes())
+    modes.push_back({{"label", m.label}, {"frequency_per_rev", m.frequency}});
   return {{"pitch_deg", kToDeg * trimmed.modes_pitch},
           {"source", blade.params().modes_at_trim ? "trim" : "given"},
           {"trims", trimmed.trims},
           {"change_deg", kToDeg * trimmed.change},
-          {"frequencies_per_rev", freq}};
+          {"modes", modes}};
 }
 
 }  // namespace rotorsweep::jobs

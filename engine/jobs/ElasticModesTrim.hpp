@@ -44,7 +44,7 @@ ElasticModesTrim trim_with_elastic_modes(rotor::RotorConfig config,
 
 /// trim.elastic_modes of the result: {pitch_deg (the collective the modes were computed at),
 /// source ("trim" or "given"), trims, change_deg (|trimmed theta0 - pitch_deg|),
-/// frequencies_per_rev {label: in vacuo frequency at that pitch}}.
+/// modes [{label, frequency_per_rev}] in vacuo at that pitch}.
 nlohmann::json elastic_modes_trim_json(const ElasticModesTrim& trimmed);
 
 }  // namespace rotorsweep::jobs
