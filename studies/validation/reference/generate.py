@@ -554,3 +554,18 @@ write("lag_precone.csv", ["precone_deg", "lag_frequency"],
 nu^2 = nu_zeta^2 - [e S (1 - cos bp) + sin^2 bp (1 - M (k_m c)^2)] / I_zeta, e 0.05, nu_zeta 1.3,
 uniform mass, k_m c = 0.25 pi 0.07 / 4.""", rows)
 print("wrote lag_precone.csv")
+
+
+# 17. The Wright et al. cantilever of section 11 in SI units, swept in rotor speed (the fan plot
+#     of a dimensional blade): R 5 m, m 10 kg/m, EI_flap 62500 N m^2, so sqrt(EI / (m R^4)) =
+#     sqrt(10) rad/s and lambda = Omega / sqrt(10); rpm = 60 Omega / (2 pi) at lambda = 2, 4, 12,
+#     per-rev frequency = table value / lambda (REFERENCE.md section 3, trust B).
+si_rows = []
+for l, v in wright.items():
+    rpm = 60.0 * l * math.sqrt(62500.0 / (10.0 * 5.0 ** 4)) / (2.0 * math.pi)
+    si_rows.append((rpm, float(l)) + tuple(w / l for w in v))
+write("wright_rotating_cantilever_si.csv", ["rpm", "lambda", "flap1", "flap2", "flap3"],
+      """Wright et al. 1982 rotating uniform cantilever, flapwise (REFERENCE.md section 3, trust B), as
+an SI blade (R 5 m, 10 kg/m, EI_flap 62500 N m^2) at the rotor speeds where lambda^2 = m Omega^2
+R^4 / EI = 4, 16, 144: per-rev frequency = table value / lambda.""", si_rows)
+print("wrote wright_rotating_cantilever_si.csv")
