@@ -76,13 +76,13 @@ nlohmann::json info() {
   i["libraries"]["sqlite"] = sqlite3_libversion();
   i["analyses"] = {"trim", "response", "damping", "modes", "section"};
   i["models"] = {{"blade", {"rigid"}},
-                 {"aero", {"quasi_steady", "greenberg_finite_state"}},
+                 {"aero", {"quasi_steady", "greenberg_finite_state", "leishman_beddoes"}},
                  {"section_aero", {"leishman_beddoes", "greenberg_finite_state"}},
                  {"inflow", {"constant", "uniform", "linear"}},
                  {"trim", {"fixed_controls", "wind_tunnel"}},
                  {"stability", {"floquet", "eigen"}}};
   i["planned"] = {{"blade", {"elastic"}},
-                  {"aero", {"theodorsen", "loewy", "leishman_beddoes", "onera"}},
+                  {"aero", {"theodorsen", "loewy", "onera"}},
                   {"inflow", {"pitt_peters", "peters_he"}},
                   {"trim", {"propulsive", "thrust_tpp", "min_root_flap_moment"}},
                   {"analyses", {"flutter_boundary"}}};

@@ -2,16 +2,19 @@
 /// Issue-11 performance goals for the section models: at least 2 million section
 /// right-hand-side evaluations per second per core (Leishman-Beddoes), the cost of a whole
 /// dynamic-stall section cycle (the section response of a deep-stall loop), and a rigid-blade
-/// forward-flight trim at 12 stations with finite-state Greenberg (goal 30 ms). One thread.
+/// forward-flight trim at 12 stations with finite-state Greenberg (goal 30 ms) and
+/// Leishman-Beddoes (goal 100 ms), and one rotor station's LB evaluation. One thread.
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 
 #include "engine/aero/LeishmanBeddoes.hpp"
+#include "engine/aero/LeishmanBeddoesSection.hpp"
 #include "engine/aero/ReferenceLoop.hpp"
 #include "engine/aero/SectionResponse.hpp"
 #include "engine/aero/Theodorsen.hpp"
@@ -66,6 +69,10 @@ void BM_ForwardFlightTrim(benchmark::State& state, const char* model) {
   job["analysis"] = "trim";
   job["aero"]["model"] = model;
   job["aero"]["stations"] = 12;
+  if (std::string(model) == "leishman_beddoes") {  // NACA 0012 constants, local Mach
+    job["rotor"]["airfoil"]["table"] = "NACA0012";
+    job["condition"]["tip_mach"] = 0.6;
+  }
   long rhs = 0;
   for (auto _ : state) {
     const nlohmann::json r = jobs::run_job(job);
@@ -78,6 +85,45 @@ BENCHMARK_CAPTURE(BM_ForwardFlightTrim, quasi_steady, "quasi_steady")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ForwardFlightTrim, greenberg_finite_state, "greenberg_finite_state")
     ->Unit(benchmark::kMillisecond);
+// Goal 100 ms (issue 11). At CT = 0.005, tip Mach 0.6 the orbit stays attached: the balance.
+BENCHMARK_CAPTURE(BM_ForwardFlightTrim, leishman_beddoes, "leishman_beddoes")
+    ->Unit(benchmark::kMillisecond);
+
+/// One rotor station's Leishman-Beddoes loads and derivative (LeishmanBeddoesSection: the
+/// local flow, the NACA 0012 constants at the local Mach number, the 2-D model), per
+/// iteration, along an attached pitch cycle at r = 0.75, mu = 0.3 (what the rotor's
+/// right-hand side costs per station).
+void BM_LeishmanBeddoesStation(benchmark::State& state) {
+  aero::AirfoilParams af;
+  aero::AeroOptions opt;
+  opt.model = aero::SectionKind::kLeishmanBeddoes;
+  opt.tip_mach = 0.6;
+  const double chord = 0.055;
+  const aero::QuasiSteady qs(af, opt, 5.5, chord);
+  const aero::LeishmanBeddoesSection lb(qs, af, opt, 5.5, chord);
+  structure::PointKinematics k;
+  k.p = Eigen::Vector3d(0.75, 0.0, 0.0);
+  k.v.setZero();
+  k.frame.setIdentity();
+  k.pitch_rate = 0.0;
+  double x[8], xd[8];
+  double psi = 0.0, sink = 0.0;
+  for (auto _ : state) {
+    const double th = 0.12 + 0.05 * std::sin(psi);
+    k.pitch = th;
+    k.section = Eigen::AngleAxisd(th, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Vector3d air(0.3 * std::cos(psi), -0.3 * std::sin(psi), -0.05);
+    if (psi == 0.0) lb.steady_state(k, air, true, x);
+    const aero::SectionLoads L = lb.loads(k, air, true, x, 0);
+    lb.derivative(k, air, true, x, 0, xd);
+    sink += L.force.z() + xd[4];
+    psi += 0.01;
+    benchmark::DoNotOptimize(sink);
+  }
+  state.counters["stations_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LeishmanBeddoesStation);
 
 void BM_Theodorsen(benchmark::State& state) {
   double k = 0.01;

@@ -16,6 +16,7 @@ struct AirfoilParams {
 enum class SectionKind {
   kQuasiSteady,  ///< "quasi_steady": QuasiSteadySection
   kGreenberg,    ///< "greenberg_finite_state": FiniteStateGreenberg
+  kLeishmanBeddoes,  ///< "leishman_beddoes": LeishmanBeddoesSection
 };
 
 /// Options of the strip theory (aero block of a job).
@@ -28,6 +29,9 @@ struct AeroOptions {
   /// false: at the feathering axis (U_P alone, the textbook strip theory)
   bool pitch_rate_lift = true;
   int stations = 12;  ///< Gauss points along the lifting span
+  /// Tip Mach number Omega R / a (condition.tip_mach; 0 when not given): the local Mach
+  /// number of the compressible models (leishman_beddoes) is tip_mach |U_T|.
+  double tip_mach = 0.0;
 };
 
 }  // namespace rotorsweep::aero

@@ -37,6 +37,7 @@
 
 #include "engine/aero/FiniteStateGreenberg.hpp"
 #include "engine/aero/LaggedQuasiSteady.hpp"
+#include "engine/aero/LeishmanBeddoesSection.hpp"
 #include "engine/aero/QuasiSteady.hpp"
 #include "engine/aero/RelaySection.hpp"
 #include "engine/aero/SmoothSection.hpp"
@@ -63,8 +64,8 @@ class QuasiSteadySection : public SmoothSection {
   QuasiSteady qs_;
 };
 
-using SectionModel =
-    std::variant<QuasiSteadySection, LaggedQuasiSteady, RelaySection, FiniteStateGreenberg>;
+using SectionModel = std::variant<QuasiSteadySection, LaggedQuasiSteady, RelaySection,
+                                  FiniteStateGreenberg, LeishmanBeddoesSection>;
 
 /// States per station of any section model.
 inline int states_per_station(const SectionModel& m) {

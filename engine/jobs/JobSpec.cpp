@@ -112,6 +112,23 @@ void not_yet(const std::string& ptr, const std::string& what) {
   throw SpecError(ptr, what + " is not implemented in this engine version yet");
 }
 
+/// aero.model leishman_beddoes in a rotor job: the NACA 0012 constants (rotor.airfoil.table
+/// "NACA0012", as in the section job); LB's impulsive loads replace apparent mass.
+void parse_leishman_beddoes_rotor(const Reader& r, JobSpec& s) {
+  s.aero.model = aero::SectionKind::kLeishmanBeddoes;
+  if (!r.has("/rotor/airfoil/table"))
+    throw SpecError("/rotor/airfoil/table",
+                    "leishman_beddoes needs the airfoil's dynamic-stall constants: give "
+                    "\"NACA0012\" (Leishman and Beddoes 1989, Table 1)");
+  const json& t = r.node("/rotor/airfoil/table");
+  if (!t.is_string() || t.get<std::string>() != "NACA0012")
+    throw SpecError("/rotor/airfoil/table",
+                    "leishman_beddoes has constants for \"NACA0012\" only, got " + t.dump());
+  if (r.boolean("/aero/apparent_mass"))
+    s.warnings.push_back(
+        "/aero/apparent_mass is not used: leishman_beddoes has its own impulsive loads");
+}
+
 /// A section job: its airfoil (rotor.airfoil only), model, motion (`section` block;
 /// SectionSpec) and integrator settings; no other field is read.
 JobSpec parse_section_job(const Reader& r, JobSpec& s) {
@@ -257,13 +274,19 @@ JobSpec parse_defaulted_job_spec(const json& j) {
   ro.airfoil.lift_slope = r.number("/rotor/airfoil/lift_slope", 0, 10, true);
   ro.airfoil.cd0 = r.number("/rotor/airfoil/cd0", 0, 0.2);
   ro.airfoil.cm0 = r.number("/rotor/airfoil/cm0", -0.2, 0.2);
-  if (r.has("/rotor/airfoil/table")) not_yet("/rotor/airfoil/table", "airfoil tables");
+  const bool lb_rotor =
+      r.choice("/aero/model", {"quasi_steady", "greenberg_finite_state", "leishman_beddoes",
+                               "onera", "theodorsen", "loewy"}) == "leishman_beddoes";
+  if (r.has("/rotor/airfoil/table") && !lb_rotor)
+    not_yet("/rotor/airfoil/table", "airfoil tables");
 
   // Aerodynamics.
   const auto aero = r.choice("/aero/model", {"quasi_steady", "greenberg_finite_state",
                                              "leishman_beddoes", "onera", "theodorsen", "loewy"});
   if (aero == "greenberg_finite_state")
     s.aero.model = aero::SectionKind::kGreenberg;
+  else if (aero == "leishman_beddoes")
+    parse_leishman_beddoes_rotor(r, s);
   else if (aero != "quasi_steady")
     not_yet("/aero/model", "the " + aero + " model");
   s.aero.apparent_mass = r.boolean("/aero/apparent_mass");
@@ -318,7 +341,12 @@ JobSpec parse_defaulted_job_spec(const json& j) {
   c.advance_ratio = r.number("/condition/advance_ratio", 0, 2.5);
   c.shaft_angle = deg(r.number("/condition/shaft_angle_deg", -30, 30));
   c.tip_mach = r.number("/condition/tip_mach", 0, 1, false, true);
-  if (c.tip_mach > 0.0)
+  s.aero.tip_mach = c.tip_mach;
+  if (lb_rotor && !(c.tip_mach > 0.0))
+    throw SpecError("/condition/tip_mach",
+                    "leishman_beddoes needs the tip Mach number (its local Mach number is "
+                    "tip_mach U_T)");
+  if (c.tip_mach > 0.0 && !lb_rotor)
     s.warnings.push_back(
         "/condition/tip_mach is not used yet: the aerodynamics are incompressible");
   if (r.has("/condition/CT") && r.has("/condition/CT_sigma"))

@@ -262,6 +262,7 @@ json run_analysis(const JobSpec& s, const RunOptions& opt, const Budget& budget,
   if (s.analysis == Analysis::kDamping) {
     const bool constant = model.period(trim.inputs) == 0.0;
     rotor::RotorOde ode(shared_model, trim.inputs);
+    ode.set_mode(trim.modes);  // a switching section model: the orbit's modes at x0
     const bool eigen = s.numerics.stability == StabilityMethod::kEigen ||
                        (s.numerics.stability == StabilityMethod::kAuto && constant);
     if (eigen && !constant) {

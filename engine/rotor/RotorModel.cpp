@@ -19,6 +19,8 @@ aero::SectionModel make_section(const RotorConfig& c) {
   if (c.section_lag_tau > 0.0) return aero::LaggedQuasiSteady(qs, c.section_lag_tau);
   if (c.aero.model == aero::SectionKind::kGreenberg)
     return aero::FiniteStateGreenberg(qs, c.airfoil, c.aero, c.blade.chord);
+  if (c.aero.model == aero::SectionKind::kLeishmanBeddoes)
+    return aero::LeishmanBeddoesSection(qs, c.airfoil, c.aero, c.lock_number, c.blade.chord);
   return aero::QuasiSteadySection(qs);
 }
 

@@ -51,6 +51,7 @@ TrimSolution to_trim(const TrimSystem& sys, const std::shared_ptr<const RotorMod
   sol.aliasing = orbit.aliasing;
   sol.balance_states = orbit.fine;
   sol.periodicity_defect = orbit.method == "shooting" ? orbit.periodicity_defect : 0.0;
+  sol.modes = sys.mode();
   if (!orbit.converged) return sol;
 
   const int K = samples_per_rev(opt.samples, model->config().blades);
@@ -67,6 +68,7 @@ TrimSolution to_trim(const TrimSystem& sys, const std::shared_ptr<const RotorMod
     sample_loads(*model, sol.inputs, S);
   } else {
     RotorOde ode(model, sol.inputs);
+    ode.set_mode(sol.modes);
     CvodeIntegrator integ(ode, opt.integ);
     sol.samples = sample_revolution(*model, sol.inputs, integ, sol.x0, K);
     sol.summary.rhs_evaluations += ode.rhs_count();
@@ -85,6 +87,34 @@ TrimSolution to_trim(const TrimSystem& sys, const std::shared_ptr<const RotorMod
 }
 
 }  // namespace
+
+bool orbit_switches(TrimSystem& sys, const Eigen::VectorXd& p,
+                    const std::vector<Eigen::VectorXd>& x) {
+  const RotorModel& model = sys.model();
+  const int ne = model.num_events(), M = static_cast<int>(x.size());
+  if (ne == 0 || M == 0) return false;
+  const RotorInputs in = sys.inputs(p);
+  const std::vector<int> held = sys.mode();
+  RotorWorkspace ws = model.workspace();
+  std::vector<Eigen::VectorXd> g(M, Eigen::VectorXd(ne));
+  for (int j = 0; j < M; ++j) {
+    const double psi = units::kTwoPi * j / M;
+    model.initial_modes(psi, x[j], in, ws);
+    if (ws.modes != held) return true;
+    ws.modes = held;
+    if (model.events(psi, x[j], in, g[j], ws) != 0) return true;
+  }
+  for (int j = 0; j < M; ++j) {
+    const Eigen::VectorXd& a = g[j];
+    const Eigen::VectorXd& b = g[(j + 1) % M];
+    for (int i = 0; i < ne; ++i) {
+      const int dir = model.event_direction(i);
+      const bool rose = a(i) < 0.0 && b(i) >= 0.0, fell = a(i) > 0.0 && b(i) <= 0.0;
+      if ((rose && dir >= 0) || (fell && dir <= 0)) return true;
+    }
+  }
+  return false;
+}
 
 double trim_period(const RotorModel& model, const TrimUnknowns& u, const RotorInputs& in) {
   for (int c : u.control)
@@ -108,8 +138,20 @@ TrimSolution trim_rotor(const RotorModel& model, const TrimProblem& problem,
   PeriodicOrbit orbit =
       solve_periodic_orbit(sys, x_guess, p_guess, solver_options(opt, opt.method, period));
   TrimSolution sol = to_trim(sys, shared, orbit, opt, period);
-  if (!sol.converged && period != 0.0 && opt.method == PeriodicMethod::kHarmonicBalance) {
-    // Not converged: shooting from the same guess, with the balance's account in the message.
+  // A switching section model (dynamic stall): the balance holds the station modes (attached,
+  // no vortex), so its orbit stands only where no mode would switch along it; otherwise the
+  // trim runs shooting, which follows the switches (engine/DESIGN.md, "Switching models").
+  const bool balance = opt.method == PeriodicMethod::kHarmonicBalance;
+  const bool switches = sol.converged && balance && model.num_events() > 0 &&
+                        orbit_switches(sys, orbit.p, orbit.fine);
+  if (switches && period == 0.0) {
+    sol.summary.warnings.push_back(
+        "the equilibrium holds the section model's modes, and a mode would switch at it (dynamic "
+        "stall): its loads are those of the attached branch");
+  }
+  if ((!sol.converged || switches) && period != 0.0 && balance) {
+    // Not converged, or a switch on the balance's orbit: shooting from the same guess, with
+    // the balance's account in the message.
     const Summary hb = sol.summary;
     TrimSystem again(shared, problem, start);
     orbit = solve_periodic_orbit(again, x_guess, p_guess,
@@ -117,9 +159,11 @@ TrimSolution trim_rotor(const RotorModel& model, const TrimProblem& problem,
     sol = to_trim(again, shared, orbit, opt, period);
     sol.summary.absorb(hb);
     sol.summary.message = hb.message + "; fell back on shooting: " + sol.summary.message;
-    sol.summary.warnings.push_back("the harmonic balance did not converge (" +
-                                   std::string(to_string(hb.termination)) +
-                                   "); the trim fell back on shooting");
+    sol.summary.warnings.push_back(
+        switches ? "the section model switches modes (dynamic stall) on the harmonic balance's "
+                   "orbit, which holds them: the trim ran shooting, which follows the switches"
+                 : "the harmonic balance did not converge (" +
+                       std::string(to_string(hb.termination)) + "); the trim fell back on shooting");
   }
   sol.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sol;

@@ -64,6 +64,10 @@ struct TrimSolution {
   double aliasing = 0.0;            ///< harmonic balance: aliasing estimate, rad
   /// Harmonic balance: the orbit on the fine (oversampled) grid, psi_j = 2 pi j / M.
   std::vector<Eigen::VectorXd> balance_states;
+  /// The section models' station modes at psi = 0 on the orbit (RotorWorkspace::modes; all 0
+  /// for a smooth model, and for a balance, which holds them): where an integration from x0
+  /// starts.
+  std::vector<int> modes;
   Summary summary;
 };
 
@@ -72,6 +76,17 @@ struct TrimSolution {
 /// integration fails outright.
 TrimSolution trim_rotor(const RotorModel& model, const TrimProblem& problem,
                         const RotorInputs& guess, const TrimOptions& options);
+
+/// Whether the orbit on the equispaced samples `x` (psi_j = 2 pi j / M) of `sys`, with the
+/// modes `sys` holds, would switch a section mode: an event function changing sign between
+/// neighbouring samples in its direction, or a sample where the modes consistent with the
+/// state (RotorModel::initial_modes) differ from the held ones. A smooth model never does.
+/// What the trim checks after a harmonic balance, which holds the modes (item 7 of the
+/// aerodynamics issue): the samples are the balance's fine grid, so an excursion shorter than
+/// its spacing can be missed.
+class TrimSystem;
+bool orbit_switches(TrimSystem& sys, const Eigen::VectorXd& p,
+                    const std::vector<Eigen::VectorXd>& x);
 
 struct TrimUnknowns;
 /// The period of the trim problem's coefficients: 2 pi when a cyclic control is trimmed or
