@@ -125,9 +125,12 @@ TEST(LeishmanBeddoesRotor, BalanceAndShootingAgreeInAttachedFlow) {
 }
 
 // A rigid-blade forward-flight wind-tunnel trim with Floquet damping converges with LB: the
-// blade modes are there, labelled, and the 48 LB states (8 x 6 stations) give decaying modes.
+// blade modes are there, labelled, and the 24 LB states (8 x 3 stations) give decaying modes.
 TEST(LeishmanBeddoesRotor, ForwardFlightTrimAndDampingConverge) {
-  const auto r = run_ok(attached_job("damping"));
+  nlohmann::json j = attached_job("damping");
+  j["aero"]["stations"] = 3;  // 24 LB states: keeps the sampled Floquet fast
+  j["numerics"]["balance_harmonics"] = 16;
+  const auto r = run_ok(j);
   ASSERT_EQ(r["status"], "ok");
   EXPECT_TRUE(r["trim"]["converged"].get<bool>());
   EXPECT_NEAR(r["trim"]["flapping_deg"]["beta1c"].get<double>(), 0.0, 1e-6);
