@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <new>
 
 #include "scheduler/CanonicalJson.hpp"
 #include "scheduler/Interrupt.hpp"
@@ -22,11 +23,30 @@ struct Outcome {
   bool threw = false;
 };
 
+/// The result stored for a run that gave none: a failed result of the kind's contract
+/// (rotorsweep.result/1 requires "analysis" and "engine" besides status and error; issue 9
+/// defect 11), whatever the run threw.
+nlohmann::json failed_result(const JobKind& kind, const nlohmann::json& spec,
+                             const std::string& error) {
+  nlohmann::json out = {{"schema", "rotorsweep.result/1"}, {"status", "failed"}, {"error", error}};
+  if (const auto a = spec.find("analysis"); a != spec.end() && a->is_string()) out["analysis"] = *a;
+  const auto version = kind.info.find("version");
+  out["engine"] = {
+      {"version", version != kind.info.end() && version->is_string() ? version->get<std::string>()
+                                                                     : std::string("unknown")},
+      {"model_version", kind.model_version}};
+  return out;
+}
+
 Outcome run_once(const JobKind& kind, const nlohmann::json& spec, const JobRunContext& context) {
   Outcome out;
   try {
     out.result = kind.run_in_context ? kind.run_in_context(spec, context)
                                      : kind.run(spec, context.omp_threads);
+  } catch (const std::bad_alloc&) {
+    out.threw = true;
+    out.status = "failed";
+    out.error = "out of memory: the job needed more memory than the process was given";
   } catch (const std::exception& e) {
     out.threw = true;
     out.status = "failed";
@@ -37,13 +57,13 @@ Outcome run_once(const JobKind& kind, const nlohmann::json& spec, const JobRunCo
     out.error = "unknown exception";
   }
   if (out.threw) {
-    out.result = {{"schema", "rotorsweep.result/1"}, {"status", "failed"}, {"error", out.error}};
+    out.result = failed_result(kind, spec, out.error);
     return out;
   }
   if (!out.result.is_object()) {
     out.status = "failed";
     out.error = "the job returned no JSON object";
-    out.result = {{"schema", "rotorsweep.result/1"}, {"status", "failed"}, {"error", out.error}};
+    out.result = failed_result(kind, spec, out.error);
     return out;
   }
   const std::string status = out.result.value("status", std::string("ok"));

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <cmath>
+#include <new>
 
 #include "engine/analysis/ConstantCoefficient.hpp"
 #include "engine/analysis/Floquet.hpp"
@@ -324,10 +325,14 @@ nlohmann::json run_job(const nlohmann::json& spec, const RunOptions& options) {
   } catch (const SpecError&) {
     throw;
   } catch (const std::exception& e) {
+    // Memory exhausted is labelled, not the library's bare "std::bad_alloc" (issue 9 defect 10).
+    const std::string error = dynamic_cast<const std::bad_alloc*>(&e) != nullptr
+                                  ? "out of memory: the job needed more memory than it was given"
+                                  : e.what();
     result["status"] = "failed";
-    result["error"] = e.what();
+    result["error"] = error;
     if (summary.termination == Termination::kOk) summary.termination = Termination::kFailed;
-    if (summary.message.empty()) summary.message = e.what();
+    if (summary.message.empty()) summary.message = error;
   }
   summary.warnings.insert(summary.warnings.begin(), s.warnings.begin(), s.warnings.end());
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
