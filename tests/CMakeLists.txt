@@ -23,13 +23,16 @@ rs_test_dir(test_schema schema rs_jobs)                       # schemas and spec
 rs_test_dir(test_scheduler scheduler rs_scheduler)            # expansion, keys, store, pool
 rs_test_dir(test_app app rs_jobs rs_scheduler)                # the command line as a subprocess
 
-# libFuzzer smoke run (issue 9): each fuzz target 5 s on its committed corpus, built with clang
-# in a folder of its own (scripts/fuzz.sh); only where clang and its fuzzer runtime exist.
+# libFuzzer smoke run (issue 9): each fuzz target 3 s on its committed corpus, built with clang
+# in a folder of its own inside this build (scripts/fuzz.sh, FUZZ_BUILD_TYPE=smoke: -O0, the
+# 12 sources the targets reach); only where clang and its fuzzer runtime exist. `make fuzz`
+# (build-fuzz, RelWithDebInfo, 10 minutes a target) is the long run.
 find_program(RS_CLANGXX clang++)
 execute_process(COMMAND ${RS_CLANGXX} -print-file-name=libclang_rt.fuzzer-x86_64.a
                 OUTPUT_VARIABLE rs_fuzzer_runtime OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(RS_CLANGXX AND EXISTS "${rs_fuzzer_runtime}" AND NOT ROTORSWEEP_FUZZ)
-  add_test(NAME fuzz_smoke COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh
-                                   ${CMAKE_SOURCE_DIR}/build-fuzz 5)  # the build of make fuzz
+  add_test(NAME fuzz_smoke
+           COMMAND ${CMAKE_COMMAND} -E env FUZZ_BUILD_TYPE=smoke
+                   bash ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh ${CMAKE_BINARY_DIR}/fuzz-smoke 3)
   set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 1500 LABELS fuzz)
 endif()
