@@ -2,15 +2,20 @@
 #include "scheduler/StudyValidation.hpp"
 
 #include <stdexcept>
-// GCC 12 reports a false -Wrestrict inside valijson's inlined json_pointer helpers.
+// GCC 12 reports a false -Wrestrict inside valijson's inlined json_pointer helpers (clang has
+// no such warning group: it would warn about the pragma).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
 #include <valijson/schema_parser.hpp>
 #include <valijson/validation_results.hpp>
 #include <valijson/validator.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include "scheduler/JsonPointerToken.hpp"
 #include "scheduler/Study.hpp"
