@@ -295,7 +295,20 @@ ElasticFields read_fields(const json& job) {
 
 }  // namespace
 
-void check_elastic_blade_fields(const json& job) { (void)read_fields(job); }
+void check_elastic_blade_fields(const json& job) {
+  // A blade without any elastic-only field: read_fields would read the built-in section (seed
+  // 002's Table 1) and the hinge offset, precone, twist and collective, which the rigid parse
+  // bounds as tightly or more, so it cannot fail (a tenth of a cached plan's semantic parse).
+  const json& blade = job.at("rotor").at("blade");
+  bool elastic_fields = false;
+  for (const char* name : {"units", "stiffness", "inertia", "root", "control_stiffness",
+                           "modes_pitch", "elements", "modes", "target_frequencies_per_rev"}) {
+    elastic_fields = elastic_fields || blade.contains(name);
+  }
+  if (const auto d = blade.find("damping"); d != blade.end() && d->is_object())
+    elastic_fields = elastic_fields || d->contains("modes");
+  if (elastic_fields) (void)read_fields(job);
+}
 
 structure::ElasticBladeParams parse_elastic_blade(const json& job) {
   ElasticFields f = read_fields(job);
