@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "engine/core/SpecError.hpp"
 #include "engine/jobs/JobNormalizer.hpp"
@@ -108,8 +109,8 @@ sched::JobKind engine_job_kind() {
   k.normalize = [](const nlohmann::json& spec) { return normalized_engine_job(spec); };
   k.make_normalizer = [] {
     auto normalizer = std::make_shared<jobs::JobNormalizer>();
-    return [normalizer](const nlohmann::json& spec) {
-      return without_non_physics(normalizer->normalize(spec));
+    return [normalizer](nlohmann::json spec) {
+      return without_non_physics(normalizer->normalize(std::move(spec)));
     };
   };
   k.normalize_validates = true;  // normalize_job calls validate_job: once per point

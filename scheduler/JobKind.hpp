@@ -26,7 +26,7 @@ struct JobKind {
   /// Optional: makes a normalize() for one planning thread, which may keep caches of its own
   /// (the engine remembers the blade whose springs it sized last). Same results as
   /// normalize(); the planner makes one per worker and kind when set.
-  std::function<std::function<nlohmann::json(const nlohmann::json&)>()> make_normalizer;
+  std::function<std::function<nlohmann::json(nlohmann::json)>()> make_normalizer;
   /// True when normalize() performs every check of validate() (throwing like it): the
   /// scheduler then calls normalize() alone, so that each point is validated once.
   bool normalize_validates = false;

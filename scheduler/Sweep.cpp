@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 #include <unordered_map>
+#include <utility>
 
 #include "rotorsweep/BuildInfo.hpp"
 #include "scheduler/CanonicalJson.hpp"
@@ -131,15 +132,21 @@ SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
     std::vector<PointKey>& out = found[slot];
     std::vector<const JobKind*>& met = kinds_met[slot];
     // This worker's normalizer of each kind met (a kind's own caches stay on one thread).
-    std::vector<std::function<nlohmann::json(const nlohmann::json&)>> normalizers;
-    const auto normalize = [&](const JobKind& kind, const nlohmann::json& spec) {
+    // They take the point's spec by value: it is moved in, not copied (the defaults are
+    // merged into it).
+    std::vector<std::function<nlohmann::json(nlohmann::json)>> normalizers;
+    const auto normalize = [&](const JobKind& kind, nlohmann::json spec) {
       const std::size_t k = static_cast<std::size_t>(
           std::find(met.begin(), met.end(), &kind) - met.begin());
       if (k == met.size()) {
         met.push_back(&kind);
-        normalizers.push_back(kind.make_normalizer ? kind.make_normalizer() : kind.normalize);
+        if (kind.make_normalizer) {
+          normalizers.push_back(kind.make_normalizer());
+        } else {
+          normalizers.push_back([&kind](nlohmann::json s) { return kind.normalize(s); });
+        }
       }
-      return normalizers[k](spec);
+      return normalizers[k](std::move(spec));
     };
     while (true) {
       const std::uint64_t start = kPlanChunk * next_chunk.fetch_add(1);
@@ -152,10 +159,10 @@ SweepPlan Sweep::plan(const Study& study, const std::string& db_path) const {
       for (std::uint64_t i = start; i < stop; ++i) {
         if (study.excluded(i)) continue;
         try {
-          const nlohmann::json spec = study.spec(i);
+          nlohmann::json spec = study.spec(i);
           const JobKind& kind = kinds_.for_spec(spec);
           if (!kind.normalize_validates) kind.validate(spec);
-          out.push_back({i, job_key(normalize(kind, spec), kind.model_version)});
+          out.push_back({i, job_key(normalize(kind, std::move(spec)), kind.model_version)});
         } catch (const std::exception& e) {
           std::lock_guard<std::mutex> lock(error_mutex);
           if (i < first_error.load()) {

@@ -1,5 +1,7 @@
 #include "engine/jobs/JobDefaults.hpp"
 
+#include <utility>
+
 namespace rotorsweep::jobs {
 
 namespace {
@@ -70,7 +72,11 @@ const nlohmann::json& job_defaults() {
 }
 
 nlohmann::json with_defaults(const nlohmann::json& spec) {
-  nlohmann::json out = spec;
+  return with_defaults(nlohmann::json(spec));
+}
+
+nlohmann::json with_defaults(nlohmann::json&& spec) {
+  nlohmann::json out = std::move(spec);
   if (!out.is_object()) return out;
   const bool section = out.value("analysis", nlohmann::json()) == "section";
   const nlohmann::json& defaults = job_defaults();

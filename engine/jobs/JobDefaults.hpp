@@ -13,5 +13,7 @@ const nlohmann::json& job_defaults();
 /// `spec` with every missing optional field filled from job_defaults() (objects merged
 /// recursively; arrays and values given in `spec` win).
 nlohmann::json with_defaults(const nlohmann::json& spec);
+/// with_defaults(spec) merging into `spec` itself (no copy of it).
+nlohmann::json with_defaults(nlohmann::json&& spec);
 
 }  // namespace rotorsweep::jobs

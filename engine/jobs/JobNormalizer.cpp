@@ -2,6 +2,7 @@
 #include "engine/jobs/JobNormalizer.hpp"
 
 #include <functional>
+#include <utility>
 
 #include "engine/core/SpecError.hpp"
 #include "engine/jobs/JobDefaults.hpp"
@@ -43,9 +44,13 @@ void JobNormalizer::validate(const nlohmann::json& spec) {
 }
 
 nlohmann::json JobNormalizer::normalize(const nlohmann::json& spec) {
+  return normalize(nlohmann::json(spec));
+}
+
+nlohmann::json JobNormalizer::normalize(nlohmann::json&& spec) {
   schema_validator(SchemaKind::kJob).validate(spec, schema_memo_);
   if (!spec.is_object()) throw SpecError("", "a job must be a JSON object");
-  nlohmann::json defaulted = with_defaults(spec);
+  nlohmann::json defaulted = with_defaults(std::move(spec));
   check_defaulted(defaulted);
   return defaulted;
 }

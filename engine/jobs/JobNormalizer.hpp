@@ -23,6 +23,8 @@ class JobNormalizer {
  public:
   /// normalize_job(spec): schema check, defaults, semantic checks; the defaulted spec.
   nlohmann::json normalize(const nlohmann::json& spec);
+  /// normalize(spec), the defaults merged into `spec` itself (no copy of it).
+  nlohmann::json normalize(nlohmann::json&& spec);
   /// validate_job(spec): the same checks, no result.
   void validate(const nlohmann::json& spec);
 
