@@ -156,6 +156,11 @@ Workdir::Result run_limited(Workdir& w, long kib, const std::string& args) {
 // "out of memory" (exit 2), not as invalid input or raw library text. The same limit with a
 // small invalid file gives the usual message: the limit alone does not fail the command.
 TEST(HardenFailures, AnInputThatExhaustsMemoryIsReportedAsOutOfMemory) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of shadow memory at start: under a `ulimit -v` of a
+  // few hundred MB the sanitized binary cannot start at all (it dies with SIGSEGV, 139).
+  GTEST_SKIP() << "a virtual-memory limit cannot apply to an AddressSanitizer build";
+#endif
   Workdir w;
   {
     std::ofstream big(w.path("big.json"));
