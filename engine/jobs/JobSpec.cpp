@@ -121,10 +121,9 @@ void not_yet(const std::string& ptr, const std::string& what) {
   throw SpecError(ptr, what + " is not implemented in this engine version yet");
 }
 
-/// aero.model leishman_beddoes in a rotor job: the NACA 0012 constants (rotor.airfoil.table
-/// "NACA0012", as in the section job); LB's impulsive loads replace apparent mass.
-void parse_leishman_beddoes_rotor(const Reader& r, JobSpec& s) {
-  s.aero.model = aero::SectionKind::kLeishmanBeddoes;
+/// Leishman-Beddoes needs its dynamic-stall constants: rotor.airfoil.table "NACA0012", the only
+/// airfoil it has them for (rotor and section jobs alike).
+void require_leishman_beddoes_table(const Reader& r) {
   if (!r.has("/rotor/airfoil/table"))
     throw SpecError("/rotor/airfoil/table",
                     "leishman_beddoes needs the airfoil's dynamic-stall constants: give "
@@ -133,6 +132,13 @@ void parse_leishman_beddoes_rotor(const Reader& r, JobSpec& s) {
   if (!t.is_string() || t.get<std::string>() != "NACA0012")
     throw SpecError("/rotor/airfoil/table",
                     "leishman_beddoes has constants for \"NACA0012\" only, got " + t.dump());
+}
+
+/// aero.model leishman_beddoes in a rotor job: the NACA 0012 constants (rotor.airfoil.table
+/// "NACA0012", as in the section job); LB's impulsive loads replace apparent mass.
+void parse_leishman_beddoes_rotor(const Reader& r, JobSpec& s) {
+  s.aero.model = aero::SectionKind::kLeishmanBeddoes;
+  require_leishman_beddoes_table(r);
   if (r.boolean("/aero/apparent_mass"))
     s.warnings.push_back(
         "/aero/apparent_mass is not used: leishman_beddoes has its own impulsive loads");
@@ -156,14 +162,7 @@ JobSpec parse_section_job(const Reader& r, JobSpec& s) {
   if (!r.has("/section"))
     throw SpecError("/section", "the section analysis needs its prescribed motion");
   if (sec.leishman_beddoes) {
-    if (!r.has("/rotor/airfoil/table"))
-      throw SpecError("/rotor/airfoil/table",
-                      "leishman_beddoes needs the airfoil's dynamic-stall constants: give "
-                      "\"NACA0012\" (Leishman and Beddoes 1989, Table 1)");
-    const json& t = r.node("/rotor/airfoil/table");
-    if (!t.is_string() || t.get<std::string>() != "NACA0012")
-      throw SpecError("/rotor/airfoil/table",
-                      "leishman_beddoes has constants for \"NACA0012\" only, got " + t.dump());
+    require_leishman_beddoes_table(r);
     if (!r.has("/section/mach"))
       throw SpecError("/section/mach", "leishman_beddoes needs the Mach number");
   } else if (r.has("/rotor/airfoil/table")) {

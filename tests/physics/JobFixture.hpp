@@ -48,6 +48,17 @@ inline nlohmann::json modes_job(const std::vector<std::string>& dofs, double e) 
   return j;
 }
 
+inline  /// The soft-in-plane example rotor with an elastic blade defined by `blade` (model added).
+    nlohmann::json
+    elastic_modes_job(nlohmann::json blade) {
+  auto j = load_example("soft_inplane_mu03.job.json");
+  j["analysis"] = "modes";
+  blade["model"] = "elastic";
+  j["rotor"]["blade"] = blade;
+  j["trim"] = {{"type", "fixed_controls"}, {"controls_deg", {{"theta0", 0.0}}}};
+  return j;
+}
+
 /// Runs a job and fails the test (with the error) unless it is ok.
 inline nlohmann::json run_ok(const nlohmann::json& spec, int threads = 1) {
   jobs::RunOptions opt;

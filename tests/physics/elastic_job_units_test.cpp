@@ -18,16 +18,6 @@
 namespace rotorsweep::test {
 namespace {
 
-/// A modes job of the soft-in-plane example rotor with the elastic blade `blade`.
-nlohmann::json modes_job_with(nlohmann::json blade) {
-  auto j = load_example("soft_inplane_mu03.job.json");
-  j["analysis"] = "modes";
-  blade["model"] = "elastic";
-  j["rotor"]["blade"] = blade;
-  j["trim"] = {{"type", "fixed_controls"}, {"controls_deg", {{"theta0", 0.0}}}};
-  return j;
-}
-
 std::string spec_error_pointer(const nlohmann::json& job) {
   try {
     jobs::validate_job(job);
@@ -49,10 +39,10 @@ nlohmann::json seed000_blade() {
 TEST(ElasticJobUnits, PerFamilyModeCounts) {
   auto all = seed000_blade();
   all["modes"] = 20;
-  const auto full = run_ok(modes_job_with(all));
+  const auto full = run_ok(elastic_modes_job(all));
   auto fam = seed000_blade();
   fam["modes"] = {{"flap", 3}, {"lag", 2}, {"torsion", 1}};
-  const auto picked = run_ok(modes_job_with(fam));
+  const auto picked = run_ok(elastic_modes_job(fam));
   const auto& modes = picked.at("modes");
   ASSERT_EQ(modes.size(), 6u);
   std::set<std::string> labels;
@@ -72,7 +62,7 @@ TEST(ElasticJobUnits, PerFamilyModeCounts) {
   }
   EXPECT_EQ(labels, (std::set<std::string>{"flap1", "flap2", "flap3", "lag1", "lag2", "torsion1"}));
   // Trim with the per-family modes runs (six modes, within the modal equations' 12).
-  auto trim = modes_job_with(fam);
+  auto trim = elastic_modes_job(fam);
   trim["analysis"] = "trim";
   EXPECT_EQ(spec_error_pointer(trim), "(accepted)");
 }
@@ -84,11 +74,11 @@ TEST(ElasticJobUnits, ImpossibleFamilyCountNamesTheField) {
   auto b = seed000_blade();
   b["elements"] = 2;
   b["modes"] = {{"torsion", 9}};
-  EXPECT_EQ(spec_error_pointer(modes_job_with(b)), "/rotor/blade/modes/torsion");
+  EXPECT_EQ(spec_error_pointer(elastic_modes_job(b)), "/rotor/blade/modes/torsion");
   b["modes"] = {{"flap", 0}};
-  EXPECT_EQ(spec_error_pointer(modes_job_with(b)), "/rotor/blade/modes");
+  EXPECT_EQ(spec_error_pointer(elastic_modes_job(b)), "/rotor/blade/modes");
   b["modes"] = {{"flap", 8}, {"lag", 5}};  // 13 > the modal equations' 12
-  auto trim = modes_job_with(b);
+  auto trim = elastic_modes_job(b);
   trim["rotor"]["blade"]["elements"] = 10;
   trim["analysis"] = "trim";
   EXPECT_EQ(spec_error_pointer(trim), "/rotor/blade/modes");
@@ -124,11 +114,11 @@ TEST(ElasticJobUnits, SiBladeEqualsItsNondimensionalTwin) {
   const double R = 5.5, rpm = 365.0, m0 = 9.2, omega = rpm * 2.0 * std::numbers::pi / 60.0;
   auto si = distributed_blade(m0, omega, R);
   si["units"] = "SI";
-  auto si_job = modes_job_with(si);
+  auto si_job = elastic_modes_job(si);
   si_job["rotor"]["radius_m"] = R;
   si_job["rotor"]["rpm"] = rpm;
   const auto a = run_ok(si_job);
-  const auto b = run_ok(modes_job_with(distributed_blade(1.0, 1.0, 1.0)));
+  const auto b = run_ok(elastic_modes_job(distributed_blade(1.0, 1.0, 1.0)));
   ASSERT_EQ(a.at("modes").size(), 8u);
   for (size_t i = 0; i < 8; ++i) {
     EXPECT_EQ(a["modes"][i]["label"], b["modes"][i]["label"]);
@@ -160,7 +150,7 @@ TEST(ElasticJobUnits, SiCantileverNonrotatingEulerBernoulli) {
                           {"elements", 40},
                           {"stiffness", {{"EI_flap", EIf}, {"EI_lag", EIl}, {"GJ", 5e4}}},
                           {"inertia", {{"mass", m}, {"km1", 1e-5 * R}, {"km2", 1e-4 * R}}}};
-  auto job = modes_job_with(blade);
+  auto job = elastic_modes_job(blade);
   job["rotor"]["radius_m"] = R;
   job["rotor"]["rpm"] = rpm;
   structure::ElasticBladeParams p = jobs::parse_elastic_blade(job);
@@ -183,7 +173,7 @@ TEST(ElasticJobUnits, SiCantileverNonrotatingEulerBernoulli) {
 // SI units need the radius and the rotor speed, and the mass (the reference m0).
 TEST(ElasticJobUnits, SiNeedsItsReferences) {
   nlohmann::json blade = {{"units", "SI"}, {"inertia", {{"mass", 9.0}}}};
-  auto job = modes_job_with(blade);
+  auto job = elastic_modes_job(blade);
   EXPECT_EQ(spec_error_pointer(job), "/rotor/blade/units");
   job["rotor"]["radius_m"] = 5.5;
   EXPECT_EQ(spec_error_pointer(job), "/rotor/blade/units");

@@ -12,16 +12,6 @@
 namespace rotorsweep::test {
 namespace {
 
-/// The soft-in-plane example rotor with an elastic blade defined by `blade` (model added).
-nlohmann::json elastic_modes_job(nlohmann::json blade) {
-  auto j = load_example("soft_inplane_mu03.job.json");
-  j["analysis"] = "modes";
-  blade["model"] = "elastic";
-  j["rotor"]["blade"] = blade;
-  j["trim"] = {{"type", "fixed_controls"}, {"controls_deg", {{"theta0", 0.0}}}};
-  return j;
-}
-
 double frequency(const nlohmann::json& result, const std::string& label) {
   for (const auto& m : result.at("modes"))
     if (m.at("label") == label) return m.at("frequency_per_rev").get<double>();
